@@ -1,0 +1,42 @@
+# The 260 m TLP tether of Gadagi & Benaroya (2006), Tables 4-5 (after DNV's TLP example [26]).
+# SI units. One file serves the simulator node (--params-file) and the command line (--config).
+/**:
+  ros__parameters:
+    preset: tether
+    length: 260.0                 # m, Table 5
+    outer_diameter: 1.0           # m, Table 5 (drag and buoyancy diameter 1.0 m)
+    inner_diameter: 0.94          # m, wall thickness 0.03 m (Table 5)
+    drag_diameter: 1.0            # m
+    buoyancy_diameter: 1.0        # m
+    density: 7850.0               # kg/m^3, steel: gives 718 kg/m = Table 5's 0.718 t/m
+    youngs_modulus: 2.1e11        # Pa, steel: gives EA = 1.92e7 kN and EI = 2.26e6 kN m^2 (Table 5)
+    base_spring_stiffness: 5729577.951308232   # N m/rad = 100 kN m/deg (Table 5)
+    # Tip mass: not given by the paper. The platform's mass is carried by its buoyancy and acts
+    # through the net tension; what moves with the tether top is the tendon top connector
+    # (TTC) and flex element, typically 10-30 t on deepwater TLPs: 20 t.
+    tip_mass: 20000.0             # kg
+    rotary_inertia: true
+    tension_direction: vertical
+    yield_stress: 3.58e8          # Pa, Table 5
+    # Table 4: water depth 325 m, top attachment 55 m below the mean water line. With a 260 m
+    # tether the anchor stands 325 - 55 - 260 = 10 m above the sea bed (foundation template).
+    water_depth: 325.0            # m
+    anchor_height: 10.0           # m
+    fluid_density: 1025.0         # kg/m^3, sea water
+    gravity: 9.81                 # m/s^2
+    # The paper gives no Morison coefficients for the tether. DNV-RP-C205 for a smooth circular
+    # cylinder: C_a = 1, C_m = 1 + C_a = 2; C_d = 1.0 as in the paper's lab beam.
+    drag_coefficient: 1.0
+    inertia_coefficient: 2.0
+    added_mass_coefficient: 1.0
+    significant_wave_height: 15.0 # m, the sea of the paper's tension studies (sec. 4.1.1)
+    wave_components: 100
+    wave_energy_fraction: 0.999
+    wave_seed: 1
+    tension: 15328125.0           # N = 1562.5 t (pretension per tether, Table 5)
+    tension_min: 0.0              # N
+    tension_max: 49050000.0       # N = 5000 t, above the paper's largest case (4687.5 t)
+    nodes: 14                     # the paper's node count
+    time_step: 0.02               # s: 10 steps per period of the first axial mode (~5 Hz)
+    rho_infinity: 0.9
+    initial_state: static

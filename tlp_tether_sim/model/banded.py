@@ -1,0 +1,64 @@
+"""Banded LU factorisation and solve without pivoting, compiled with numba.
+
+The time stepper's iteration matrix c_m M + c_c C + c_k K is banded (half-bandwidth 4 with the
+interleaved ordering u_1, v_1, u_2, v_2, ...) and dominated by the positive mass and stiffness
+terms, so Gaussian elimination without pivoting is stable for it and costs O(n bw^2).
+Statics and modes, where the stiffness may be indefinite, use scipy's pivoting solvers instead.
+
+Storage: ``band[i, d]`` holds A[i, i + d - bw] for d = 0..2 bw (row-wise band).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+
+HALF_BANDWIDTH = 4
+
+
+@njit(cache=True)
+def band_lu(band: np.ndarray) -> bool:
+    """Factor ``band`` (shape (n, 2 bw + 1)) in place into L (unit) and U; False on a zero pivot."""
+    n, width = band.shape
+    bw = (width - 1) // 2
+    for k in range(n):
+        pivot = band[k, bw]
+        if pivot == 0.0 or not np.isfinite(pivot):
+            return False
+        for i in range(k + 1, min(n, k + bw + 1)):
+            factor = band[i, k - i + bw] / pivot
+            band[i, k - i + bw] = factor
+            if factor != 0.0:
+                for j in range(k + 1, min(n, k + bw + 1)):
+                    band[i, j - i + bw] -= factor * band[k, j - k + bw]
+    return True
+
+
+@njit(cache=True)
+def band_solve(band: np.ndarray, rhs: np.ndarray) -> None:
+    """Solve in place with a matrix factored by :func:`band_lu`; ``rhs`` shape (n,)."""
+    n, width = band.shape
+    bw = (width - 1) // 2
+    for i in range(n):
+        acc = rhs[i]
+        for k in range(max(0, i - bw), i):
+            acc -= band[i, k - i + bw] * rhs[k]
+        rhs[i] = acc
+    for i in range(n - 1, -1, -1):
+        acc = rhs[i]
+        for j in range(i + 1, min(n, i + bw + 1)):
+            acc -= band[i, j - i + bw] * rhs[j]
+        rhs[i] = acc / band[i, bw]
+
+
+def band_to_dense(band: np.ndarray) -> np.ndarray:
+    """Dense (n, n) matrix of a row-wise band array (for statics, modes and tests)."""
+    n, width = band.shape
+    bw = (width - 1) // 2
+    dense = np.zeros((n, n))
+    for i in range(n):
+        for d in range(width):
+            j = i + d - bw
+            if 0 <= j < n:
+                dense[i, j] = band[i, d]
+    return dense

@@ -1,0 +1,256 @@
+"""Finite-difference discretisation of the tether (eqs. 4-14 of the paper, read right).
+
+Nodes x_i = i h, i = 0..N, h = L/N; the anchor node 0 is fixed (u = v = 0, eqs. 9-10). The
+unknowns are interleaved, ``q = [u_1, v_1, u_2, v_2, ..., u_N, v_N]`` (shape (2N,)), which keeps
+the matrices banded with half-bandwidth 4.
+
+The central differences are those of the discrete energy
+
+    V = sum_j h EA/2 eps_j^2 + sum_i w_i h EI/2 kappa_i^2 + K/2 theta_0^2
+
+with the axial strain on each segment eps_j = (u_{j+1}-u_j)/h + ((v_{j+1}-v_j)/h)^2 / 2 and the
+curvature at each node kappa_i = (v_{i+1} - 2 v_i + v_{i-1}) / h^2 (trapezoidal weights w_i,
+1/2 at the ends). Differentiating V gives the standard second-order central differences of
+[EA (u' + v'^2/2)]' and [EA (u' + v'^2/2) v']' - [EI v'']'' in the interior, and makes the discrete
+operator symmetric, so statics, modes and energy come from the same model as the dynamics.
+
+Boundary conditions:
+
+* Torsional spring at the anchor, K v'(0) = EI v''(0) (eq. 11). With the ghost node v_{-1}
+  and v_0 = 0: theta_0 = (v_1 - v_{-1}) / 2h, kappa_0 = (v_1 + v_{-1}) / h^2, so
+  v_{-1} = r v_1 with r = (K h - 2 EI) / (K h + 2 EI): r = 1 is clamped (K = inf), r = -1 pinned
+  (K = 0). (The paper's v_{-1} = v_1 is the clamped case only.)
+* Free top, EI v''(L) = 0 (eq. 14): kappa_N = 0.
+* Tip mass and end tension (eqs. 12-13 with the tension the paper omits): the top node carries
+  half a cell of tether plus M_p, and the tension T acts on it as a boundary force,
+  (m h/2 + M_p) u_tt(L) + EA eps_{N-1/2} = T + (load on the half cell). This is exactly the
+  ghost-node form of M_p u_tt + EA (u' + v'^2/2) = T at x = L.
+* Rotary inertia rho I (v_t')^2 / 2 integrated segment by segment.
+
+Distributed loads (weight, buoyancy, Morison) are integrated over each node's cell
+[x_i - h/2, x_i + h/2], wet only below the still water level, so a surface crossing between
+nodes converges smoothly.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from numba import njit
+
+from .banded import HALF_BANDWIDTH
+from .morison import morison_coefficients
+from .parameters import TetherParameters
+
+
+@dataclass
+class Beam:
+    """Discrete tether: geometry, lumped masses and loads for N nodes.
+
+    Attributes
+    ----------
+    nodes : int
+        N.
+    h : float
+        Node spacing L/N [m].
+    x : ndarray, shape (N + 1,)
+        Node positions from the anchor [m].
+    mass : ndarray, shape (2N,)
+        Lumped translational mass per DOF [kg].
+    rotary : float
+        rho_t I / h, rotary inertia per segment [kg m] (0 when switched off).
+    load : ndarray, shape (2N,)
+        Static nodal loads from weight and buoyancy (axial DOFs only) [N].
+    wet_length : ndarray, shape (N,)
+        Length of each node's cell below the still water level [m].
+    wet_height : ndarray, shape (N,)
+        Height above the sea bed of the centre of the wet part of each cell [m].
+    drag, inertia, added : ndarray, shape (N,)
+        Morison coefficients times the wet length ([kg/m], [kg], [kg]).
+    base_stiffness : float
+        Stiffness of the anchor spring and end bending term acting on v_1 [N/m].
+    ghost_ratio : float
+        r in v_{-1} = r v_1.
+    """
+
+    params: TetherParameters
+    nodes: int
+    h: float
+    x: np.ndarray
+    mass: np.ndarray
+    rotary: float
+    load: np.ndarray
+    wet_length: np.ndarray
+    wet_height: np.ndarray
+    drag: np.ndarray
+    inertia: np.ndarray
+    added: np.ndarray
+    base_stiffness: float
+    ghost_ratio: float
+
+    @classmethod
+    def from_parameters(cls, p: TetherParameters) -> "Beam":
+        """Discretise the tether described by ``p`` with ``p.nodes`` nodes."""
+        n = p.nodes
+        h = p.length / n
+        x = np.linspace(0.0, p.length, n + 1)
+        lo = np.maximum(x[1:] - h / 2.0, 0.0)
+        hi = np.minimum(x[1:] + h / 2.0, p.length)
+        cell = hi - lo
+        swl = p.still_water_level
+        wet_hi = np.clip(hi, lo, swl)
+        wet = np.maximum(wet_hi - lo, 0.0)
+        wet_height = p.anchor_height + np.where(wet > 0, 0.5 * (lo + wet_hi), swl)
+
+        m = p.mass_per_length
+        mass = np.empty(2 * n)
+        mass[0::2] = m * cell
+        mass[1::2] = m * cell
+        mass[-2:] += p.tip_mass
+
+        load = np.zeros(2 * n)
+        load[0::2] = (p.fluid_density * p.displaced_area * wet - m * cell) * p.gravity
+
+        cd, cm, ca = morison_coefficients(
+            drag_coefficient=p.drag_coefficient, inertia_coefficient=p.inertia_coefficient,
+            added_mass_coefficient=p.added_mass_coefficient, fluid_density=p.fluid_density,
+            drag_diameter=p.drag_diameter, buoyancy_diameter=p.buoyancy_diameter)
+
+        ei, k = p.bending_stiffness, p.base_spring_stiffness
+        if math.isinf(k):
+            r, k0 = 1.0, 2.0 * ei / h**3
+        else:
+            r = (k * h - 2.0 * ei) / (k * h + 2.0 * ei)
+            k0 = ei * (1.0 + r) ** 2 / (2.0 * h**3) + k * (1.0 - r) ** 2 / (4.0 * h**2)
+        rotary = p.density * p.second_moment / h if p.rotary_inertia else 0.0
+        return cls(p, n, h, x, mass, rotary, load, wet, wet_height, cd * wet, cm * wet, ca * wet,
+                   k0, r)
+
+    # ---- energies (numpy, for checks) ----------------------------------------------------
+    def strain_energy(self, q: np.ndarray) -> float:
+        """Elastic energy V(q) of the discrete tether [J]."""
+        p = self.params
+        u, v = _with_anchor(q)
+        s = np.diff(v) / self.h
+        eps = np.diff(u) / self.h + 0.5 * s**2
+        kappa = (v[2:] - 2.0 * v[1:-1] + v[:-2]) / self.h**2
+        return float(0.5 * self.h * (p.axial_stiffness * np.sum(eps**2)
+                                     + p.bending_stiffness * np.sum(kappa**2))
+                     + 0.5 * self.base_stiffness * v[1] ** 2)
+
+    def kinetic_energy(self, qd: np.ndarray) -> float:
+        """Kinetic energy of the tether and tip mass, rotary inertia included [J]."""
+        _, vd = _with_anchor(qd)
+        return float(0.5 * np.sum(self.mass * qd**2) + 0.5 * self.rotary * np.sum(np.diff(vd) ** 2))
+
+
+def _with_anchor(q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """u and v at nodes 0..N (anchor included), each shape (N + 1,)."""
+    return np.concatenate(([0.0], q[0::2])), np.concatenate(([0.0], q[1::2]))
+
+
+@njit(cache=True)
+def internal_force(q: np.ndarray, n: int, h: float, ea: float, ei: float, k0: float,
+                   out: np.ndarray) -> None:
+    """out = dV/dq, the elastic restoring force on every DOF [N]; ``q`` shape (2N,)."""
+    out[:] = 0.0
+    for j in range(n):  # segment between node j and j+1
+        uj = q[2 * j - 2] if j > 0 else 0.0
+        vj = q[2 * j - 1] if j > 0 else 0.0
+        s = (q[2 * j + 1] - vj) / h
+        axial = ea * ((q[2 * j] - uj) / h + 0.5 * s * s)
+        if j > 0:
+            out[2 * j - 2] -= axial
+            out[2 * j - 1] -= axial * s
+        out[2 * j] += axial
+        out[2 * j + 1] += axial * s
+    for i in range(1, n):  # curvature at interior nodes
+        vm = q[2 * i - 3] if i > 1 else 0.0
+        moment = ei * (q[2 * i + 1] - 2.0 * q[2 * i - 1] + vm) / (h * h * h)
+        if i > 1:
+            out[2 * i - 3] += moment
+        out[2 * i - 1] -= 2.0 * moment
+        out[2 * i + 1] += moment
+    out[1] += k0 * q[1]
+
+
+@njit(cache=True)
+def add_tangent(q: np.ndarray, n: int, h: float, ea: float, ei: float, k0: float,
+                scale: float, band: np.ndarray) -> None:
+    """band += scale * d(internal_force)/dq (row-wise band, half-bandwidth 4)."""
+    bw = (band.shape[1] - 1) // 2
+    g = np.empty(4)
+    idx = np.empty(4, dtype=np.int64)
+    for j in range(n):
+        uj = q[2 * j - 2] if j > 0 else 0.0
+        vj = q[2 * j - 1] if j > 0 else 0.0
+        s = (q[2 * j + 1] - vj) / h
+        axial = ea * ((q[2 * j] - uj) / h + 0.5 * s * s)
+        g[0], g[1], g[2], g[3] = -1.0, -s, 1.0, s
+        idx[0], idx[1], idx[2], idx[3] = 2 * j - 2, 2 * j - 1, 2 * j, 2 * j + 1
+        c = scale * ea / h
+        geo = scale * axial / h
+        for a in range(4):
+            ia = idx[a]
+            if ia < 0:
+                continue
+            for b in range(4):
+                ib = idx[b]
+                if ib < 0:
+                    continue
+                band[ia, ib - ia + bw] += c * g[a] * g[b]
+        # geometric stiffness on the v-v block
+        band[2 * j + 1, bw] += geo
+        if j > 0:
+            band[2 * j - 1, bw] += geo
+            band[2 * j - 1, 2 + bw] -= geo
+            band[2 * j + 1, -2 + bw] -= geo
+    c = scale * ei / (h * h * h)
+    for i in range(1, n):
+        w0, w1, w2 = 1.0, -2.0, 1.0
+        rows = (2 * i - 3, 2 * i - 1, 2 * i + 1)
+        ws = (w0, w1, w2)
+        for a in range(3):
+            ra = rows[a]
+            if ra < 0:
+                continue
+            for b in range(3):
+                rb = rows[b]
+                if rb < 0:
+                    continue
+                band[ra, rb - ra + bw] += c * ws[a] * ws[b]
+    band[1, bw] += scale * k0
+
+
+@njit(cache=True)
+def stress_profile(q: np.ndarray, n: int, h: float, e: float, outer_diameter: float,
+                   ghost_ratio: float, axial: np.ndarray, bending: np.ndarray,
+                   total: np.ndarray) -> None:
+    """Stresses at the nodes 0..N (each output shape (N + 1,)) [Pa].
+
+    Axial sigma_a = E (u' + v'^2/2), averaged from the two adjacent segments (one at the ends);
+    bending sigma_b = E D_o/2 |v''| (v''(0) from the spring's ghost node, v''(L) = 0);
+    total = |sigma_a| + sigma_b, the largest fibre stress.
+    """
+    prev = 0.0
+    for j in range(n):
+        uj = q[2 * j - 2] if j > 0 else 0.0
+        vj = q[2 * j - 1] if j > 0 else 0.0
+        s = (q[2 * j + 1] - vj) / h
+        sa = e * ((q[2 * j] - uj) / h + 0.5 * s * s)
+        axial[j] = sa if j == 0 else 0.5 * (prev + sa)
+        prev = sa
+    axial[n] = prev
+    half = 0.5 * e * outer_diameter / (h * h)
+    bending[0] = half * abs((1.0 + ghost_ratio) * q[1])
+    for i in range(1, n):
+        vm = q[2 * i - 3] if i > 1 else 0.0
+        bending[i] = half * abs(q[2 * i + 1] - 2.0 * q[2 * i - 1] + vm)
+    bending[n] = 0.0
+    for i in range(n + 1):
+        total[i] = abs(axial[i]) + bending[i]
+
+
+__all__ = ["Beam", "internal_force", "add_tangent", "stress_profile", "HALF_BANDWIDTH"]

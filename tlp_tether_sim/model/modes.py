@@ -1,0 +1,72 @@
+"""Linearised natural frequencies about the static equilibrium, from the discretised model."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.linalg import eigh
+
+from .banded import band_to_dense
+from .beam import Beam
+from .statics import static_equilibrium, tangent_band
+
+
+@dataclass
+class Modes:
+    """Natural frequencies and mode shapes about a static state.
+
+    Attributes
+    ----------
+    static : ndarray, shape (2N,)
+        Static displacements (interleaved u, v) [m].
+    transverse_hz, axial_hz : ndarray
+        Natural frequencies, ascending [Hz]; NaN for an unstable (buckled) mode.
+    transverse_shapes, axial_shapes : ndarray, shape (N, k)
+        Mass-normalised mode shapes at nodes 1..N.
+    """
+
+    static: np.ndarray
+    transverse_hz: np.ndarray
+    axial_hz: np.ndarray
+    transverse_shapes: np.ndarray
+    axial_shapes: np.ndarray
+
+
+def mass_matrix(beam: Beam) -> np.ndarray:
+    """Dense mass matrix (2N, 2N) with rotary inertia and the added mass of the wet part [kg]."""
+    n = beam.nodes
+    m = np.diag(beam.mass.copy())
+    iv = np.arange(1, 2 * n, 2)
+    m[iv, iv] += beam.added
+    if beam.rotary:
+        for j in range(n):
+            a = 2 * j + 1
+            m[a, a] += beam.rotary
+            if j > 0:
+                b = 2 * j - 1
+                m[b, b] += beam.rotary
+                m[a, b] -= beam.rotary
+                m[b, a] -= beam.rotary
+    return m
+
+
+def natural_frequencies(beam: Beam, tension: float) -> Modes:
+    """Frequencies of small vibrations about the straight static equilibrium under ``tension`` [N].
+
+    About the straight state (v = 0) the axial and transverse motions decouple, so each is a
+    symmetric generalized eigenproblem K phi = omega^2 M phi.
+    """
+    q0 = static_equilibrium(beam, tension)
+    k = band_to_dense(tangent_band(beam, q0, tension))
+    m = mass_matrix(beam)
+    iu, iv = np.arange(0, 2 * beam.nodes, 2), np.arange(1, 2 * beam.nodes, 2)
+    out = []
+    for idx in (iv, iu):
+        kk = k[np.ix_(idx, idx)]
+        kk = 0.5 * (kk + kk.T)  # the follower term is the only asymmetric part
+        lam, vec = eigh(kk, m[np.ix_(idx, idx)])
+        with np.errstate(invalid="ignore"):
+            f = np.where(lam > 0, np.sqrt(np.abs(lam)) / (2 * np.pi), np.nan)
+        out.append((f, vec))
+    return Modes(q0, out[0][0], out[1][0], out[0][1], out[1][1])

@@ -1,0 +1,322 @@
+"""Typed, validated parameters of the tether model (SI units throughout).
+
+One table, :data:`SPECS`, describes every input: its type, unit, allowed range, whether it may
+change while a simulation runs, and what it means. The same table drives validation here, the
+``--set`` option of the command line and the ROS parameter descriptors of the simulator node, so
+a name means the same thing everywhere.
+
+Conventions (Gadagi & Benaroya 2006, read as in ``design.md`` §2): ``x`` runs up the tether from
+the anchor (x = 0) to the top (x = L); ``u`` is the axial and ``v`` the transverse displacement;
+waves travel along the horizontal ``y``.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from dataclasses import dataclass
+from typing import Any, Mapping
+
+#: 1 tonne-force in newtons (the paper's "tons"), with g = 9.81 m/s^2.
+TONNE_FORCE = 9810.0
+
+
+class ParameterError(ValueError):
+    """A parameter is unknown, of the wrong type or out of its allowed range."""
+
+
+@dataclass(frozen=True)
+class Spec:
+    """Description of one parameter.
+
+    Attributes
+    ----------
+    name : str
+        Name used in YAML files, on the command line (``--set``) and as a ROS parameter.
+    kind : type
+        ``float``, ``int``, ``bool`` or ``str``.
+    unit : str
+        SI unit, ``"-"`` for dimensionless.
+    description : str
+        One line for humans.
+    default : Any
+        Value used when a preset does not give one; ``None`` means the preset must give it.
+    low, high : float
+        Inclusive range for numbers (``low_open``/``high_open`` make an end exclusive).
+    choices : tuple of str
+        Allowed values for strings.
+    live : bool
+        Whether the running simulator may apply a change without a restart.
+    """
+
+    name: str
+    kind: type
+    unit: str
+    description: str
+    default: Any = None
+    low: float = -math.inf
+    high: float = math.inf
+    low_open: bool = False
+    high_open: bool = False
+    choices: tuple[str, ...] = ()
+    live: bool = False
+
+    def range_text(self) -> str:
+        """Human-readable allowed range, e.g. ``(0, inf)``."""
+        if self.choices:
+            return "one of " + ", ".join(repr(c) for c in self.choices)
+        if self.kind is bool:
+            return "true or false"
+        left = "(" if self.low_open else "["
+        right = ")" if self.high_open else "]"
+        return f"{left}{self.low:g}, {self.high:g}{right}"
+
+    def check(self, value: Any) -> Any:
+        """Return ``value`` converted to this parameter's type, or raise :class:`ParameterError`."""
+        where = f"parameter '{self.name}' = {value!r}"
+        if self.kind is bool:
+            if isinstance(value, bool):
+                return value
+            if isinstance(value, str) and value.lower() in ("true", "false"):
+                return value.lower() == "true"
+            raise ParameterError(f"{where}: expected true or false")
+        if self.kind is str:
+            if not isinstance(value, str) or (self.choices and value not in self.choices):
+                raise ParameterError(f"{where}: allowed {self.range_text()}")
+            return value
+        if isinstance(value, bool):
+            raise ParameterError(f"{where}: expected a number [{self.unit}]")
+        try:
+            number = self.kind(value) if not isinstance(value, str) else self.kind(float(value))
+        except (TypeError, ValueError):
+            raise ParameterError(f"{where}: expected a number [{self.unit}]") from None
+        if self.kind is int and float(value) != number:
+            raise ParameterError(f"{where}: expected a whole number")
+        if math.isnan(number):
+            raise ParameterError(f"{where}: not a number")
+        below = number <= self.low if self.low_open else number < self.low
+        above = number >= self.high if self.high_open else number > self.high
+        if below or above:
+            raise ParameterError(f"{where} [{self.unit}] is outside the allowed range {self.range_text()}")
+        return number
+
+
+_POS = dict(low=0.0, low_open=True)
+_NONNEG = dict(low=0.0)
+
+#: Every parameter of the model, in the order they are documented.
+SPECS: tuple[Spec, ...] = (
+    # --- geometry and material -------------------------------------------------------------
+    Spec("length", float, "m", "Tether length L from the anchor to the top", **_POS),
+    Spec("outer_diameter", float, "m", "Outer diameter D_o (stress fibre distance D_o/2)", **_POS),
+    Spec("inner_diameter", float, "m", "Inner diameter D_i (0 for a solid rod)", **_NONNEG),
+    Spec("drag_diameter", float, "m", "Diameter used in the Morison drag term", **_POS),
+    Spec("buoyancy_diameter", float, "m",
+         "Diameter of the displaced fluid (buoyancy, Morison inertia and added mass)", **_POS),
+    Spec("density", float, "kg/m^3", "Density rho_t of the tether material", **_POS),
+    Spec("youngs_modulus", float, "Pa", "Young's modulus E", **_POS),
+    Spec("base_spring_stiffness", float, "N*m/rad",
+         "Torsional spring K at the anchor: 0 is pinned, .inf is clamped", **_NONNEG),
+    Spec("tip_mass", float, "kg", "Tip mass M_p (inertia only; its weight is inside the tension)",
+         **_NONNEG),
+    Spec("rotary_inertia", bool, "-", "Include the rotary inertia rho*I of the cross-section",
+         default=True),
+    Spec("tension_direction", str, "-",
+         "Direction of the end tension: 'vertical' (dead load) or 'follower' (along the tangent)",
+         default="vertical", choices=("vertical", "follower")),
+    Spec("yield_stress", float, "Pa", "Yield stress, for reporting utilisation", **_POS),
+    # --- environment -------------------------------------------------------------------------
+    Spec("water_depth", float, "m", "Water depth d from the sea bed to the still water level",
+         **_POS),
+    Spec("anchor_height", float, "m", "Height of the anchor (tether base) above the sea bed",
+         default=0.0, **_NONNEG),
+    Spec("fluid_density", float, "kg/m^3", "Sea water density rho_f (0 runs the tether in vacuum)",
+         default=1025.0, **_NONNEG),
+    Spec("gravity", float, "m/s^2", "Acceleration of gravity g (0 switches weight and buoyancy off)",
+         default=9.81, **_NONNEG),
+    Spec("drag_coefficient", float, "-", "Morison drag coefficient C_d", default=1.0, **_NONNEG,
+         live=True),
+    Spec("inertia_coefficient", float, "-", "Morison inertia coefficient C_m", default=2.0,
+         **_NONNEG, live=True),
+    Spec("added_mass_coefficient", float, "-", "Added mass coefficient C_a", default=1.0,
+         **_NONNEG),
+    # --- sea state ---------------------------------------------------------------------------
+    Spec("significant_wave_height", float, "m", "Significant wave height H_s (0 for calm water)",
+         default=0.0, **_NONNEG, live=True),
+    Spec("wave_components", int, "-", "Number P of equal-area wave components", default=100,
+         low=1, high=10000),
+    Spec("wave_energy_fraction", float, "-",
+         "Fraction of the spectrum's energy below the cut-off frequency omega_P", default=0.999,
+         low=0.5, high=1.0, high_open=True),
+    Spec("wave_seed", int, "-", "Seed of the random phases (same seed, same sea)", default=1,
+         low=0, high=2**31 - 1, live=True),
+    # --- end tension -------------------------------------------------------------------------
+    Spec("tension", float, "N", "End tension T applied until a command arrives", default=0.0,
+         live=True),
+    Spec("tension_min", float, "N", "Smallest tension command accepted", default=0.0, live=True),
+    Spec("tension_max", float, "N", "Largest tension command accepted", default=1.0e9, live=True),
+    # --- numerics ----------------------------------------------------------------------------
+    Spec("nodes", int, "-", "Number N of finite-difference nodes above the anchor", default=14,
+         low=4, high=5000),
+    Spec("time_step", float, "s", "Time step of the implicit integrator", default=0.02, **_POS),
+    Spec("rho_infinity", float, "-",
+         "Spectral radius at infinite frequency of the generalized-alpha scheme "
+         "(1 = no numerical damping)", default=0.9, low=0.0, high=1.0),
+    Spec("initial_state", str, "-",
+         "Start from the 'static' equilibrium under the initial tension, or 'undeformed' (paper)",
+         default="static", choices=("static", "undeformed")),
+)
+
+SPEC_BY_NAME: dict[str, Spec] = {s.name: s for s in SPECS}
+
+
+def _field(spec: Spec) -> Any:
+    return dataclasses.field(default=spec.default) if spec.default is not None else dataclasses.field()
+
+
+@dataclass(frozen=True, kw_only=True)
+class TetherParameters:
+    """All inputs of the tether model, validated on construction.
+
+    Every attribute is described in :data:`SPECS` (name, unit, range). Build one from a preset
+    with :func:`tlp_tether_sim.model.presets.load_preset`, change it with :meth:`replace`.
+
+    Raises
+    ------
+    ParameterError
+        If a value is missing, unknown or outside its range; the message names the parameter,
+        the value and the allowed range.
+    """
+
+    length: float
+    outer_diameter: float
+    inner_diameter: float
+    drag_diameter: float
+    buoyancy_diameter: float
+    density: float
+    youngs_modulus: float
+    base_spring_stiffness: float
+    tip_mass: float
+    yield_stress: float
+    water_depth: float
+    rotary_inertia: bool = True
+    tension_direction: str = "vertical"
+    anchor_height: float = 0.0
+    fluid_density: float = 1025.0
+    gravity: float = 9.81
+    drag_coefficient: float = 1.0
+    inertia_coefficient: float = 2.0
+    added_mass_coefficient: float = 1.0
+    significant_wave_height: float = 0.0
+    wave_components: int = 100
+    wave_energy_fraction: float = 0.999
+    wave_seed: int = 1
+    tension: float = 0.0
+    tension_min: float = 0.0
+    tension_max: float = 1.0e9
+    nodes: int = 14
+    time_step: float = 0.02
+    rho_infinity: float = 0.9
+    initial_state: str = "static"
+
+    def __post_init__(self) -> None:
+        for spec in SPECS:
+            object.__setattr__(self, spec.name, spec.check(getattr(self, spec.name)))
+        if self.inner_diameter >= self.outer_diameter:
+            raise ParameterError(
+                f"parameter 'inner_diameter' = {self.inner_diameter!r} must be smaller than "
+                f"'outer_diameter' = {self.outer_diameter!r} [m]")
+        if self.tension_min > self.tension_max:
+            raise ParameterError(
+                f"parameter 'tension_min' = {self.tension_min!r} must not exceed "
+                f"'tension_max' = {self.tension_max!r} [N]")
+        if self.anchor_height >= self.water_depth:
+            raise ParameterError(
+                f"parameter 'anchor_height' = {self.anchor_height!r} must be below the surface, "
+                f"'water_depth' = {self.water_depth!r} [m]")
+
+    # ---- construction -------------------------------------------------------------------------
+    @classmethod
+    def from_mapping(cls, values: Mapping[str, Any], *, ignore: tuple[str, ...] = ()) -> "TetherParameters":
+        """Build from a mapping of parameter names to values (e.g. a YAML file's contents).
+
+        Parameters
+        ----------
+        values : mapping
+            Parameter names and values; every name must be in :data:`SPECS` or ``ignore``.
+        ignore : tuple of str
+            Names that belong to another layer (e.g. node settings) and are skipped.
+        """
+        unknown = sorted(k for k in values if k not in SPEC_BY_NAME and k not in ignore)
+        if unknown:
+            raise ParameterError(
+                f"unknown parameter(s) {', '.join(map(repr, unknown))}; known: "
+                + ", ".join(s.name for s in SPECS))
+        missing = [s.name for s in SPECS if s.default is None and s.name not in values]
+        if missing:
+            raise ParameterError(f"missing parameter(s): {', '.join(missing)}")
+        return cls(**{k: v for k, v in values.items() if k in SPEC_BY_NAME})
+
+    def replace(self, **changes: Any) -> "TetherParameters":
+        """Return a validated copy with some values changed."""
+        unknown = sorted(k for k in changes if k not in SPEC_BY_NAME)
+        if unknown:
+            raise ParameterError(f"unknown parameter(s) {', '.join(map(repr, unknown))}")
+        return dataclasses.replace(self, **changes)
+
+    def to_dict(self) -> dict[str, Any]:
+        """Every value, by name (SI)."""
+        return dataclasses.asdict(self)
+
+    # ---- derived section properties ---------------------------------------------------------
+    @property
+    def area(self) -> float:
+        """Steel cross-section A_t [m^2]."""
+        return math.pi / 4.0 * (self.outer_diameter**2 - self.inner_diameter**2)
+
+    @property
+    def second_moment(self) -> float:
+        """Second moment of area I [m^4]."""
+        return math.pi / 64.0 * (self.outer_diameter**4 - self.inner_diameter**4)
+
+    @property
+    def axial_stiffness(self) -> float:
+        """EA [N]."""
+        return self.youngs_modulus * self.area
+
+    @property
+    def bending_stiffness(self) -> float:
+        """EI [N m^2]."""
+        return self.youngs_modulus * self.second_moment
+
+    @property
+    def mass_per_length(self) -> float:
+        """rho_t A_t [kg/m]."""
+        return self.density * self.area
+
+    @property
+    def displaced_area(self) -> float:
+        """A_f, the displaced fluid cross-section [m^2]."""
+        return math.pi / 4.0 * self.buoyancy_diameter**2
+
+    @property
+    def still_water_level(self) -> float:
+        """Height of the still water level above the anchor, in tether coordinates x [m]."""
+        return self.water_depth - self.anchor_height
+
+    @property
+    def submerged_length(self) -> float:
+        """Length of tether below the still water level [m]."""
+        return min(self.length, self.still_water_level)
+
+    @property
+    def buoyancy_force(self) -> float:
+        """Buoyancy of the submerged part, rho_f g A_f min(L, d) [N] (the paper's unit B)."""
+        return self.fluid_density * self.gravity * self.displaced_area * self.submerged_length
+
+
+# Parameters of the simulator node that share the YAML files but are not model inputs.
+NODE_ONLY = (
+    "preset", "real_time_factor", "publish_rate", "shape_rate", "publish_clock",
+    "qos_depth", "qos_reliability", "diagnostics_rate", "max_tip_displacement",
+)

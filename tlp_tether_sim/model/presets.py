@@ -1,0 +1,69 @@
+"""Presets as ROS 2 parameter files (``<node>: ros__parameters: ...``) in ``config/``.
+
+The same files serve the simulator node (``--params-file``) and the command line
+(``--config``), so a preset means the same thing in both.
+"""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+from typing import Any, Mapping
+
+import yaml
+
+from .parameters import NODE_ONLY, ParameterError, TetherParameters
+
+#: Preset names and their files.
+PRESETS = {"tether": "tether.yaml", "lab_beam": "lab_beam.yaml"}
+
+#: Parameters of the controller node; they may share a file with the simulator's.
+CONTROLLER_ONLY = ("mode", "rate", "amplitude", "frequency", "step_fraction", "threshold")
+
+
+def config_dir() -> Path:
+    """Folder holding the preset files: the installed share folder, else the source tree."""
+    candidates = []
+    try:
+        from ament_index_python.packages import get_package_share_directory
+
+        candidates.append(Path(get_package_share_directory("tlp_tether_sim")) / "config")
+    except Exception:  # not installed as a ROS package: fall through to the other places
+        pass
+    candidates.append(Path(sys.prefix) / "share" / "tlp_tether_sim" / "config")
+    candidates.append(Path(__file__).resolve().parents[2] / "config")
+    for c in candidates:
+        if (c / PRESETS["tether"]).is_file():
+            return c
+    raise FileNotFoundError("preset folder not found in: " + ", ".join(map(str, candidates)))
+
+
+def read_parameter_file(path: str | Path) -> dict[str, Any]:
+    """Merge the ``ros__parameters`` of every node section of a ROS 2 parameter file."""
+    with open(path, encoding="utf-8") as fh:
+        doc = yaml.safe_load(fh) or {}
+    merged: dict[str, Any] = {}
+    for node, section in doc.items():
+        if not isinstance(section, dict) or "ros__parameters" not in section:
+            raise ParameterError(f"{path}: section '{node}' has no 'ros__parameters'")
+        merged.update(section["ros__parameters"] or {})
+    return merged
+
+
+def load_parameter_file(path: str | Path, overrides: Mapping[str, Any] | None = None) -> TetherParameters:
+    """Model parameters from a parameter file, with optional overrides by name."""
+    values = read_parameter_file(path)
+    values.update(overrides or {})
+    return TetherParameters.from_mapping(values, ignore=NODE_ONLY + CONTROLLER_ONLY)
+
+
+def preset_path(name: str) -> Path:
+    """Path of a preset file by name (see :data:`PRESETS`)."""
+    if name not in PRESETS:
+        raise ParameterError(f"unknown preset {name!r}; known: {', '.join(PRESETS)}")
+    return config_dir() / PRESETS[name]
+
+
+def load_preset(name: str = "tether", **overrides: Any) -> TetherParameters:
+    """Parameters of a named preset, e.g. ``load_preset('lab_beam', nodes=28)``."""
+    return load_parameter_file(preset_path(name), overrides)

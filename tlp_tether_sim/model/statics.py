@@ -1,0 +1,99 @@
+"""Static equilibrium of the discrete tether under weight, buoyancy and a given end tension."""
+
+from __future__ import annotations
+
+import numpy as np
+from scipy.linalg import solve_banded
+
+from .banded import HALF_BANDWIDTH
+from .beam import Beam, add_tangent, internal_force
+
+
+def tangent_band(beam: Beam, q: np.ndarray, tension: float = 0.0) -> np.ndarray:
+    """Tangent stiffness at ``q`` as a row-wise band, shape (2N, 9) [N/m]."""
+    p = beam.params
+    band = np.zeros((2 * beam.nodes, 2 * HALF_BANDWIDTH + 1))
+    add_tangent(q, beam.nodes, beam.h, p.axial_stiffness, p.bending_stiffness,
+                beam.base_stiffness, 1.0, band)
+    if p.tension_direction == "follower":
+        band[-1, HALF_BANDWIDTH] -= tension / beam.h
+        band[-1, HALF_BANDWIDTH - 2] += tension / beam.h
+    return band
+
+
+def _to_lapack(band: np.ndarray) -> np.ndarray:
+    """Row-wise band -> the (2 bw + 1, n) layout of scipy.linalg.solve_banded."""
+    n, width = band.shape
+    bw = (width - 1) // 2
+    ab = np.zeros((width, n))
+    for d in range(width):
+        j = np.arange(n) + d - bw
+        ok = (j >= 0) & (j < n)
+        ab[2 * bw - d, j[ok]] = band[ok, d]
+    return ab
+
+
+def static_equilibrium(beam: Beam, tension: float, *, tol: float = 1e-12,
+                       max_iter: int = 50) -> np.ndarray:
+    """Solve f_int(q) = loads + T e_u(L) by Newton's method (straight tether, no waves).
+
+    Parameters
+    ----------
+    beam : Beam
+        Discretised tether.
+    tension : float
+        End tension T [N].
+
+    Returns
+    -------
+    ndarray, shape (2N,)
+        Static displacements, interleaved u, v [m]; v = 0 (the straight equilibrium).
+
+    Raises
+    ------
+    RuntimeError
+        If Newton's method does not converge.
+    """
+    p = beam.params
+    n = beam.nodes
+    q = np.zeros(2 * n)
+    force = np.zeros(2 * n)
+    for _ in range(max_iter):
+        internal_force(q, n, beam.h, p.axial_stiffness, p.bending_stiffness,
+                       beam.base_stiffness, force)
+        rhs = beam.load - force
+        rhs[-2] += tension
+        if p.tension_direction == "follower":
+            rhs[-1] += tension * (q[-1] - q[-3]) / beam.h
+        ab = _to_lapack(tangent_band(beam, q, tension))
+        dq = solve_banded((HALF_BANDWIDTH, HALF_BANDWIDTH), ab, rhs)
+        q += dq
+        if np.max(np.abs(dq)) <= tol * max(p.length, np.max(np.abs(q))):
+            return q
+    raise RuntimeError("static equilibrium did not converge")
+
+
+def static_stretch_closed_form(beam: Beam, tension: float) -> np.ndarray:
+    """Exact axial displacement u(x_i), i = 0..N, of the straight tether under T and p(x) [m].
+
+    N(x) = T + integral_x^L p dx, u(x) = integral_0^x N / EA, with p piecewise constant
+    (net buoyancy below the still water level, weight above).
+    """
+    p = beam.params
+    wet_p = (p.fluid_density * p.displaced_area - p.mass_per_length) * p.gravity
+    dry_p = -p.mass_per_length * p.gravity
+    swl, length = p.submerged_length, p.length
+
+    def load_above(x: np.ndarray) -> np.ndarray:  # integral of p from x to L
+        wet = np.clip(swl - x, 0.0, None)
+        return wet_p * wet + dry_p * (length - np.maximum(x, swl))
+
+    def integral_load_above(x: np.ndarray) -> np.ndarray:  # integral_0^x of load_above
+        xs = np.minimum(x, swl)
+        part_wet = wet_p * (swl * xs - xs**2 / 2.0) + dry_p * (length - swl) * xs
+        xd = np.maximum(x - swl, 0.0)  # beyond the surface, only dry load above
+        part_dry = dry_p * ((length - swl) * xd - xd**2 / 2.0)
+        return part_wet + part_dry
+
+    x = beam.x
+    return (tension * x + integral_load_above(x)) / p.axial_stiffness

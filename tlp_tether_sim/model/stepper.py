@@ -1,0 +1,474 @@
+"""Implicit time stepper: generalized-alpha (Chung & Hulbert 1993) with Newton iterations.
+
+The semi-discrete model is M q_tt + f_int(q) = f_ext(q, q_t, q_tt, t; T), with the Morison load
+(relative-velocity drag, inertia, added mass) inside f_ext. Axial waves travel at
+sqrt(E/rho) ~ 5 km/s, so an explicit scheme would need dt < h/c (milliseconds for the tether,
+tens of microseconds for the lab beam). Generalized-alpha is unconditionally stable and second
+order; its numerical damping at high frequencies is set by rho_infinity (1 = none, energy
+conserving for the linear part). Each step solves the residual for the new acceleration by
+Newton's method on the banded iteration matrix
+
+    J = (1 - alpha_m) (M + M_added) + (1 - alpha_f) (gamma dt C_drag + beta dt^2 K_tangent),
+
+refreshed once per step. The whole step is compiled with numba: at N = 14..100 numpy's
+per-call overhead (10-20 us) would cost more than the arithmetic, and a step is a few thousand
+floating-point operations.
+
+The caller gives the end tension for every step (zero-order hold), so a controller can close
+the loop one step at a time (:meth:`Stepper.step`), or a whole tension history can run at
+compiled speed (:meth:`Stepper.advance`).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from numba import njit
+
+from .banded import HALF_BANDWIDTH, band_lu, band_solve
+from .beam import Beam, add_tangent, internal_force, stress_profile
+from .morison import morison_load
+from .parameters import TetherParameters
+from .statics import static_equilibrium
+from .waves import WaveField, elevation_at, node_kinematics
+
+#: Columns of the records returned by :meth:`Stepper.advance`.
+RECORD_COLUMNS = ("time", "tip_axial_displacement", "tip_transverse_displacement",
+                  "max_axial_stress", "max_bending_stress", "max_total_stress", "tension",
+                  "wave_elevation")
+RECORD_UNITS = ("s", "m", "m", "Pa", "Pa", "Pa", "N", "m")
+
+# Return codes of the compiled step.
+_NOT_CONVERGED, _NON_FINITE, _TOO_LARGE, _SINGULAR = -1, -2, -3, -4
+_FAILURES = {
+    _NOT_CONVERGED: "Newton iterations did not converge",
+    _NON_FINITE: "the state became non-finite",
+    _TOO_LARGE: "the transverse displacement exceeded the tether length (diverging solution)",
+    _SINGULAR: "the iteration matrix is singular",
+}
+
+
+class SimulationError(RuntimeError):
+    """The solution diverged or became non-finite; the stepper must be reset."""
+
+
+@njit(cache=True)
+def _slope(q: np.ndarray, i: int, n: int, h: float) -> float:
+    """v' at node i (1..N): central inside, backward at the top."""
+    if i == n:
+        return (q[2 * n - 1] - q[2 * n - 3]) / h
+    vm = q[2 * i - 3] if i > 1 else 0.0
+    return (q[2 * i + 1] - vm) / (2.0 * h)
+
+
+@njit(cache=True)
+def residual(q, qd, qdd, tension, follower, n, h, ea, ei, k0, mass, rotary, load, drag,
+             inertia, added, w_y, w_x, dw_y, dw_x, out, w_rel):
+    """out = M qdd + f_int(q) - f_ext(q, qd, qdd) [N]; w_rel (N,) gets the relative velocities."""
+    internal_force(q, n, h, ea, ei, k0, out)
+    for k in range(2 * n):
+        out[k] += mass[k] * qdd[k] - load[k]
+    if rotary != 0.0:
+        prev = 0.0
+        for j in range(n):
+            dv = qdd[2 * j + 1] - prev
+            out[2 * j + 1] += rotary * dv
+            if j > 0:
+                out[2 * j - 1] -= rotary * dv
+            prev = qdd[2 * j + 1]
+    out[2 * n - 2] -= tension
+    if follower:
+        out[2 * n - 1] -= tension * _slope(q, n, n, h)
+    for i in range(1, n + 1):
+        c = i - 1
+        if drag[c] == 0.0 and inertia[c] == 0.0 and added[c] == 0.0:
+            w_rel[c] = 0.0
+            continue
+        s = _slope(q, i, n, h)
+        w_rel[c] = w_y[c] + qd[2 * i - 2] * s - w_x[c] * s - qd[2 * i - 1]
+        out[2 * i - 1] -= morison_load(w_y[c], w_x[c], dw_y[c], dw_x[c], qd[2 * i - 2],
+                                       qd[2 * i - 1], qdd[2 * i - 2], qdd[2 * i - 1], s,
+                                       drag[c], inertia[c], added[c])
+
+
+@njit(cache=True)
+def iteration_matrix(q, tension, follower, n, h, ea, ei, k0, mass, rotary, drag, added, w_rel,
+                     c_m, c_c, c_k, band):
+    """band = c_m dR/dqdd + c_c dR/dqd + c_k dR/dq (the leading terms), row-wise band."""
+    bw = (band.shape[1] - 1) // 2
+    band[:, :] = 0.0
+    if c_k != 0.0:
+        add_tangent(q, n, h, ea, ei, k0, c_k, band)
+        if follower:
+            band[2 * n - 1, bw] -= c_k * tension / h
+            band[2 * n - 1, bw - 2] += c_k * tension / h
+    for k in range(2 * n):
+        band[k, bw] += c_m * mass[k]
+    if rotary != 0.0:
+        for j in range(n):
+            band[2 * j + 1, bw] += c_m * rotary
+            if j > 0:
+                band[2 * j - 1, bw] += c_m * rotary
+                band[2 * j - 1, bw + 2] -= c_m * rotary
+                band[2 * j + 1, bw - 2] -= c_m * rotary
+    for i in range(1, n + 1):
+        c = i - 1
+        s = _slope(q, i, n, h)
+        band[2 * i - 1, bw] += c_m * added[c] + c_c * 2.0 * drag[c] * abs(w_rel[c])
+        band[2 * i - 1, bw - 1] -= (c_m * added[c] + c_c * 2.0 * drag[c] * abs(w_rel[c])) * s
+
+
+@njit(cache=True)
+def gen_alpha_step(q, qd, qdd, t, dt, tension, follower, n, h, ea, ei, k0, mass, rotary, load,
+                   drag, inertia, added, omega, phase, hor, ver, alpha_m, alpha_f, beta, gamma,
+                   tol, max_iter, max_disp, work, nwork, band):
+    """Advance (q, qd, qdd) from t to t + dt in place. Returns iterations used, or a code < 0.
+
+    ``work`` is (6, 2N) scratch, ``nwork`` (7, max(N, P)) scratch, ``band`` (2N, 9).
+    """
+    dof = 2 * n
+    a_new, q1, qa, va, aa, res = work[0], work[1], work[2], work[3], work[4], work[5]
+    w_y, w_x, dw_y, dw_x = nwork[0, :n], nwork[1, :n], nwork[2, :n], nwork[3, :n]
+    w_rel = nwork[4, :n]
+    p_count = omega.shape[0]
+    node_kinematics(t + (1.0 - alpha_f) * dt, omega, phase, hor, ver, w_y, w_x, dw_y, dw_x,
+                    nwork[5, :p_count], nwork[6, :p_count])
+    a_new[:] = qdd
+    bdt2 = beta * dt * dt
+    gdt = gamma * dt
+    for it in range(1, max_iter + 1):
+        for k in range(dof):
+            q1k = q[k] + dt * qd[k] + dt * dt * (0.5 - beta) * qdd[k] + bdt2 * a_new[k]
+            v1k = qd[k] + dt * (1.0 - gamma) * qdd[k] + gdt * a_new[k]
+            qa[k] = (1.0 - alpha_f) * q1k + alpha_f * q[k]
+            va[k] = (1.0 - alpha_f) * v1k + alpha_f * qd[k]
+            aa[k] = (1.0 - alpha_m) * a_new[k] + alpha_m * qdd[k]
+        residual(qa, va, aa, tension, follower, n, h, ea, ei, k0, mass, rotary, load, drag,
+                 inertia, added, w_y, w_x, dw_y, dw_x, res, w_rel)
+        if it == 1:
+            iteration_matrix(qa, tension, follower, n, h, ea, ei, k0, mass, rotary, drag, added,
+                             w_rel, 1.0 - alpha_m, (1.0 - alpha_f) * gdt, (1.0 - alpha_f) * bdt2,
+                             band)
+            if not band_lu(band):
+                return _SINGULAR
+        for k in range(dof):
+            res[k] = -res[k]
+        band_solve(band, res)
+        largest = 0.0
+        for k in range(dof):
+            a_new[k] += res[k]
+            if abs(res[k]) > largest:
+                largest = abs(res[k])
+        if not math.isfinite(largest):
+            return _NON_FINITE
+        if largest * bdt2 <= tol:
+            break
+    else:
+        return _NOT_CONVERGED
+    for k in range(dof):
+        q1k = q[k] + dt * qd[k] + dt * dt * (0.5 - beta) * qdd[k] + bdt2 * a_new[k]
+        qd[k] = qd[k] + dt * (1.0 - gamma) * qdd[k] + gdt * a_new[k]
+        q[k] = q1k
+        qdd[k] = a_new[k]
+        if not (math.isfinite(q1k) and math.isfinite(qd[k])):
+            return _NON_FINITE
+    for i in range(n):
+        if abs(q[2 * i + 1]) > max_disp:
+            return _TOO_LARGE
+    return it
+
+
+@njit(cache=True)
+def run_steps(tensions, q, qd, qdd, t0, dt, follower, n, h, ea, ei, k0, mass, rotary, load,
+              drag, inertia, added, omega, phase, amplitude, hor, ver, alpha_m, alpha_f, beta,
+              gamma, tol, max_iter, max_disp, e, outer_diameter, ghost_ratio, work, nwork, band,
+              profile, record):
+    """Run len(tensions) steps, writing one row of RECORD_COLUMNS per step into ``record``.
+
+    Returns (steps done, total Newton iterations, code of the failing step or 0).
+    """
+    iters = 0
+    for s in range(tensions.shape[0]):
+        t = t0 + s * dt
+        code = gen_alpha_step(q, qd, qdd, t, dt, tensions[s], follower, n, h, ea, ei, k0, mass,
+                              rotary, load, drag, inertia, added, omega, phase, hor, ver,
+                              alpha_m, alpha_f, beta, gamma, tol, max_iter, max_disp, work,
+                              nwork, band)
+        if code < 0:
+            return s, iters, code
+        iters += code
+        stress_profile(q, n, h, e, outer_diameter, ghost_ratio, profile[0], profile[1],
+                       profile[2])
+        amax = 0.0
+        for i in range(n + 1):
+            if abs(profile[0, i]) > abs(amax):
+                amax = profile[0, i]
+        record[s, 0] = t + dt
+        record[s, 1] = q[2 * n - 2]
+        record[s, 2] = q[2 * n - 1]
+        record[s, 3] = amax
+        record[s, 4] = profile[1].max()
+        record[s, 5] = profile[2].max()
+        record[s, 6] = tensions[s]
+        record[s, 7] = elevation_at(t + dt, omega, phase, amplitude)
+    return tensions.shape[0], iters, 0
+
+
+def generalized_alpha_coefficients(rho_infinity: float) -> tuple[float, float, float, float]:
+    """(alpha_m, alpha_f, beta, gamma) of Chung & Hulbert for a spectral radius rho_inf in [0, 1]."""
+    r = rho_infinity
+    alpha_m = (2.0 * r - 1.0) / (r + 1.0)
+    alpha_f = r / (r + 1.0)
+    gamma = 0.5 - alpha_m + alpha_f
+    beta = 0.25 * (1.0 - alpha_m + alpha_f) ** 2
+    return alpha_m, alpha_f, beta, gamma
+
+
+@dataclass
+class Tip:
+    """Tip state: axial u(L) and transverse v(L) displacement [m] and velocity [m/s]."""
+
+    axial: float
+    transverse: float
+    axial_velocity: float
+    transverse_velocity: float
+
+
+class Stepper:
+    """Time integrator of one tether (the model's only stateful object).
+
+    Parameters
+    ----------
+    params : TetherParameters
+        Model, sea state and numerics; ``params.tension`` is the initial end tension [N].
+
+    Attributes
+    ----------
+    status : str
+        ``"running"`` or ``"failed"`` (after a divergence; :meth:`reset` recovers).
+    message : str
+        Why it failed, empty otherwise.
+    steps, iterations : int
+        Steps taken and Newton iterations used since the last reset.
+    time : float
+        Simulated time [s].
+    """
+
+    def __init__(self, params: TetherParameters) -> None:
+        self.params = params
+        self.beam = Beam.from_parameters(params)
+        self._alpha = generalized_alpha_coefficients(params.rho_infinity)
+        n = params.nodes
+        self._work = np.zeros((6, 2 * n))
+        self._nwork = np.zeros((7, max(n, params.wave_components)))
+        self._band = np.zeros((2 * n, 2 * HALF_BANDWIDTH + 1))
+        self._profile = np.zeros((3, n + 1))
+        self.reset(params.wave_seed)
+
+    # ---- state ----------------------------------------------------------------------------
+    def reset(self, seed: int | None = None, *, tension: float | None = None) -> None:
+        """Restart at t = 0 from the initial state, with a new wave realisation if ``seed`` given.
+
+        Parameters
+        ----------
+        seed : int, optional
+            Seed of the random phases; default: keep the current one.
+        tension : float, optional
+            End tension for the initial state [N]; default ``params.tension``.
+        """
+        p = self.params
+        if seed is not None and seed != p.wave_seed:
+            self.params = p = p.replace(wave_seed=int(seed))
+        self._make_waves()
+        self.tension = p.tension if tension is None else float(tension)
+        n = p.nodes
+        if p.initial_state == "static":
+            self.q = static_equilibrium(self.beam, self.tension)
+        else:
+            self.q = np.zeros(2 * n)
+        self.qd = np.zeros(2 * n)
+        self.time = 0.0
+        self.steps = 0
+        self.iterations = 0
+        self.status = "running"
+        self.message = ""
+        self.qdd = self.acceleration(self.q, self.qd, self.time, self.tension)
+
+    def set_state(self, q: np.ndarray, qd: np.ndarray, *, time: float = 0.0) -> None:
+        """Impose displacements and velocities (each shape (2N,), interleaved u, v) [m, m/s]."""
+        self.q = np.array(q, dtype=float)
+        self.qd = np.array(qd, dtype=float)
+        self.time = float(time)
+        self.qdd = self.acceleration(self.q, self.qd, self.time, self.tension)
+
+    def update_sea_state(self, significant_wave_height: float | None = None,
+                         seed: int | None = None) -> None:
+        """Change the sea state without restarting the tether (live change) [m]."""
+        changes = {}
+        if significant_wave_height is not None:
+            changes["significant_wave_height"] = significant_wave_height
+        if seed is not None:
+            changes["wave_seed"] = int(seed)
+        self.params = self.params.replace(**changes)
+        self._make_waves()
+
+    def _make_waves(self) -> None:
+        p = self.params
+        self.waves = WaveField.pierson_moskowitz(
+            p.significant_wave_height, depth=p.water_depth, components=p.wave_components,
+            energy_fraction=p.wave_energy_fraction, seed=p.wave_seed, gravity=p.gravity)
+        self._hor, self._ver = self.waves.depth_factors(self.beam.wet_height)
+        dry = self.beam.wet_length <= 0.0
+        self._hor[dry] = 0.0
+        self._ver[dry] = 0.0
+
+    def acceleration(self, q: np.ndarray, qd: np.ndarray, t: float, tension: float) -> np.ndarray:
+        """Solve the equations of motion for q_tt at a given state, shape (2N,) [m/s^2]."""
+        b, p = self.beam, self.params
+        n = p.nodes
+        kin = np.zeros((4, n))
+        cbuf, sbuf = np.zeros(p.wave_components), np.zeros(p.wave_components)
+        node_kinematics(t, self.waves.omega, self.waves.phase, self._hor, self._ver,
+                        kin[0], kin[1], kin[2], kin[3], cbuf, sbuf)
+        res, w_rel, zero = np.zeros(2 * n), np.zeros(n), np.zeros(2 * n)
+        args = (tension, p.tension_direction == "follower", n, b.h, p.axial_stiffness,
+                p.bending_stiffness, b.base_stiffness, b.mass, b.rotary)
+        residual(q, qd, zero, *args, b.load, b.drag, b.inertia, b.added, kin[0], kin[1],
+                 kin[2], kin[3], res, w_rel)
+        band = np.zeros((2 * n, 2 * HALF_BANDWIDTH + 1))
+        iteration_matrix(q, *args, b.drag, b.added, w_rel, 1.0, 0.0, 0.0, band)
+        band_lu(band)
+        rhs = -res
+        band_solve(band, rhs)
+        return rhs
+
+    # ---- stepping -------------------------------------------------------------------------
+    def _tolerance(self) -> tuple[float, int, float]:
+        return 1e-10 * self.params.length, 30, self.params.length
+
+    def advance(self, tensions: np.ndarray | float, steps: int | None = None) -> np.ndarray:
+        """Run several steps at compiled speed.
+
+        Parameters
+        ----------
+        tensions : array_like, shape (S,), or float
+            End tension for each step [N] (or one value for ``steps`` steps).
+        steps : int, optional
+            Number of steps when ``tensions`` is a single value.
+
+        Returns
+        -------
+        ndarray, shape (S, 8)
+            One row per step, columns :data:`RECORD_COLUMNS` (units :data:`RECORD_UNITS`).
+
+        Raises
+        ------
+        SimulationError
+            If the solution diverges; the rows before are kept in ``error.records``.
+        """
+        self._check_running()
+        if np.ndim(tensions) == 0:
+            tensions = np.full(int(steps if steps is not None else 1), float(tensions))
+        tensions = np.ascontiguousarray(tensions, dtype=float)
+        if not np.all(np.isfinite(tensions)):
+            raise ValueError("tensions must be finite [N]")
+        record = np.zeros((tensions.shape[0], len(RECORD_COLUMNS)))
+        p, b = self.params, self.beam
+        am, af, beta, gamma = self._alpha
+        tol, max_iter, max_disp = self._tolerance()
+        done, iters, code = run_steps(
+            tensions, self.q, self.qd, self.qdd, self.time, p.time_step,
+            p.tension_direction == "follower", p.nodes, b.h, p.axial_stiffness,
+            p.bending_stiffness, b.base_stiffness, b.mass, b.rotary, b.load, b.drag, b.inertia,
+            b.added, self.waves.omega, self.waves.phase, self.waves.amplitude, self._hor,
+            self._ver, am, af, beta, gamma, tol, max_iter, max_disp, p.youngs_modulus,
+            p.outer_diameter, b.ghost_ratio, self._work, self._nwork, self._band, self._profile,
+            record)
+        self.steps += done
+        self.iterations += iters
+        self.time = self.params.time_step * self.steps if done else self.time
+        if done:
+            self.tension = float(tensions[done - 1])
+        if code < 0:
+            self._fail(code)
+            err = SimulationError(f"{self.message} at t = {self.time:.6g} s")
+            err.records = record[:done]
+            raise err
+        return record
+
+    def step(self, tension: float | None = None) -> None:
+        """Advance one time step with end tension ``tension`` [N] (default: the last one).
+
+        Raises
+        ------
+        SimulationError
+            If the solution diverges or becomes non-finite; :attr:`status` becomes "failed".
+        ValueError
+            If ``tension`` is not finite.
+        """
+        self._check_running()
+        if tension is not None:
+            if not math.isfinite(tension):
+                raise ValueError(f"tension = {tension!r} is not finite [N]")
+            self.tension = float(tension)
+        p, b = self.params, self.beam
+        am, af, beta, gamma = self._alpha
+        tol, max_iter, max_disp = self._tolerance()
+        code = gen_alpha_step(
+            self.q, self.qd, self.qdd, self.time, p.time_step, self.tension,
+            p.tension_direction == "follower", p.nodes, b.h, p.axial_stiffness,
+            p.bending_stiffness, b.base_stiffness, b.mass, b.rotary, b.load, b.drag, b.inertia,
+            b.added, self.waves.omega, self.waves.phase, self._hor, self._ver, am, af, beta,
+            gamma, tol, max_iter, max_disp, self._work, self._nwork, self._band)
+        if code < 0:
+            self._fail(code)
+            raise SimulationError(f"{self.message} at t = {self.time:.6g} s")
+        self.steps += 1
+        self.iterations += code
+        self.time = p.time_step * self.steps
+
+    def _check_running(self) -> None:
+        if self.status != "running":
+            raise SimulationError(f"stepper has failed ({self.message}); call reset()")
+
+    def _fail(self, code: int) -> None:
+        self.status = "failed"
+        self.message = _FAILURES.get(code, f"step failed with code {code}")
+
+    # ---- outputs --------------------------------------------------------------------------
+    @property
+    def tip(self) -> Tip:
+        """Displacements and velocities of the top node."""
+        return Tip(float(self.q[-2]), float(self.q[-1]), float(self.qd[-2]), float(self.qd[-1]))
+
+    def stresses(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """(axial, bending, total) stress at the nodes 0..N, each shape (N + 1,) [Pa]."""
+        p, b = self.params, self.beam
+        prof = np.zeros((3, p.nodes + 1))
+        stress_profile(self.q, p.nodes, b.h, p.youngs_modulus, p.outer_diameter, b.ghost_ratio,
+                       prof[0], prof[1], prof[2])
+        return prof[0], prof[1], prof[2]
+
+    def stress_maxima(self) -> tuple[float, float, float]:
+        """Largest axial (signed, by magnitude), bending and total stress over the length [Pa]."""
+        axial, bending, total = self.stresses()
+        return float(axial[np.argmax(np.abs(axial))]), float(bending.max()), float(total.max())
+
+    @property
+    def wave_elevation(self) -> float:
+        """Surface elevation above the anchor now [m]."""
+        w = self.waves
+        return float(elevation_at(self.time, w.omega, w.phase, w.amplitude))
+
+    def shape(self) -> tuple[np.ndarray, np.ndarray]:
+        """Deformed shape: (vertical position x + u, horizontal displacement v), each (N + 1,) [m]."""
+        u = np.concatenate(([0.0], self.q[0::2]))
+        v = np.concatenate(([0.0], self.q[1::2]))
+        return self.beam.x + u, v
+
+    def energy(self) -> float:
+        """Kinetic plus elastic energy minus the potential of a constant dead-load tension [J]."""
+        return (self.beam.kinetic_energy(self.qd) + self.beam.strain_energy(self.q)
+                - self.tension * float(self.q[-2]))

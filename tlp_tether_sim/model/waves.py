@@ -1,0 +1,274 @@
+"""Random seas: Pierson-Moskowitz spectrum, Borgman's equal-area components, linear kinematics.
+
+The sea is a sum of P linear (Airy) components of equal energy (Borgman's method, the paper's
+eqs. 2-3). Each component gets its own random phase drawn from a seeded generator (the paper
+writes one phase for all: with that, the components add up coherently and the sea is not
+Gaussian). Wavenumbers follow the finite-depth dispersion relation omega^2 = g k tanh(k d).
+
+Kinematics are evaluated at the undisplaced position of the tether (horizontal coordinate y = 0,
+the anchor's vertical) because tether displacements are small against the wavelengths.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from numba import njit
+from numpy.typing import ArrayLike, NDArray
+
+PM_ALPHA = 0.0081  # Phillips constant of the Pierson-Moskowitz spectrum
+
+
+def pm_constants(significant_wave_height: float, gravity: float = 9.81) -> tuple[float, float]:
+    """Constants of S(omega) = A / omega^5 exp(-B / omega^4).
+
+    Returns
+    -------
+    A : float
+        0.0081 g^2 [m^2 s^-4].
+    B : float
+        4 A / H_s^2 [s^-4].
+    """
+    a = PM_ALPHA * gravity**2
+    if significant_wave_height <= 0.0:
+        return a, math.inf
+    return a, 4.0 * a / significant_wave_height**2
+
+
+def pm_spectrum(omega: ArrayLike, significant_wave_height: float, gravity: float = 9.81) -> NDArray:
+    """Pierson-Moskowitz wave elevation spectrum S(omega) [m^2 s/rad].
+
+    Parameters
+    ----------
+    omega : array_like
+        Angular frequencies [rad/s], any shape; S = 0 for omega <= 0.
+    significant_wave_height : float
+        H_s [m]; the spectrum's integral is H_s^2 / 16.
+    """
+    w = np.asarray(omega, dtype=float)
+    a, b = pm_constants(significant_wave_height, gravity)
+    out = np.zeros_like(w)
+    if math.isinf(b):
+        return out
+    pos = w > 0
+    out[pos] = a / w[pos] ** 5 * np.exp(-b / w[pos] ** 4)
+    return out
+
+
+def pm_peak_frequency(significant_wave_height: float, gravity: float = 9.81) -> float:
+    """Angular frequency of the spectral peak, (4B/5)^(1/4) [rad/s]."""
+    _, b = pm_constants(significant_wave_height, gravity)
+    return (0.8 * b) ** 0.25
+
+
+def pm_cumulative(omega: ArrayLike, significant_wave_height: float, gravity: float = 9.81) -> NDArray:
+    """Integral of S from 0 to omega: (A / 4B) exp(-B / omega^4) [m^2]."""
+    w = np.asarray(omega, dtype=float)
+    a, b = pm_constants(significant_wave_height, gravity)
+    if math.isinf(b):
+        return np.zeros_like(w)
+    with np.errstate(divide="ignore"):
+        return np.where(w > 0, a / (4.0 * b) * np.exp(-b / np.where(w > 0, w, 1.0) ** 4), 0.0)
+
+
+def equal_area_frequencies(significant_wave_height: float, components: int, *,
+                           energy_fraction: float = 0.999, gravity: float = 9.81) -> tuple[NDArray, float]:
+    """Band edges of P equal-area bands and the cut-off, after Borgman.
+
+    The cut-off omega_P holds ``energy_fraction`` of the energy below it:
+    exp(-B/omega_P^4) = fraction. The edges are
+    omega_p = (B / (ln(P/p) + B/omega_P^4))^(1/4), p = 1..P-1 (``design.md`` §2: the paper
+    prints omega_p for omega_P inside the bracket), with omega_0 = 0.
+
+    Returns
+    -------
+    edges : ndarray, shape (P + 1,)
+        omega_0 = 0, ..., omega_P [rad/s].
+    band_variance : float
+        Elevation variance in each band [m^2], fraction * H_s^2 / 16 / P.
+    """
+    _, b = pm_constants(significant_wave_height, gravity)
+    p = np.arange(1, components, dtype=float)
+    cut_term = -math.log(energy_fraction)  # B / omega_P^4
+    omega_cut = (b / cut_term) ** 0.25
+    inner = (b / (np.log(components / p) + cut_term)) ** 0.25
+    edges = np.concatenate(([0.0], inner, [omega_cut]))
+    band_variance = energy_fraction * significant_wave_height**2 / 16.0 / components
+    return edges, band_variance
+
+
+def wavenumber(omega: ArrayLike, depth: float, gravity: float = 9.81) -> NDArray:
+    """Solve the finite-depth dispersion relation omega^2 = g k tanh(k d) for k [rad/m].
+
+    Newton's method from the deep/shallow blend of Eckart (1952), to machine precision.
+    """
+    w = np.atleast_1d(np.asarray(omega, dtype=float))
+    k0 = w**2 / gravity
+    k = np.where(k0 * depth < 1e-12, 0.0, k0 / np.sqrt(np.tanh(np.maximum(k0 * depth, 1e-300))))
+    for _ in range(50):
+        th = np.tanh(k * depth)
+        f = gravity * k * th - w**2
+        df = gravity * th + gravity * k * depth * (1.0 - th**2)
+        step = np.where(df > 0, f / np.where(df > 0, df, 1.0), 0.0)
+        k = k - step
+        if np.all(np.abs(step) <= 1e-14 * np.maximum(k, 1e-300)):
+            break
+    return k.reshape(np.shape(omega)) if np.ndim(omega) else k[0]
+
+
+def depth_ratio(k: NDArray, z: NDArray, depth: float, *, kind: str) -> NDArray:
+    """cosh(k z)/sinh(k d) (``kind='cosh'``) or sinh(k z)/sinh(k d), without overflow.
+
+    Parameters
+    ----------
+    k : ndarray, shape (P,)
+        Wavenumbers [rad/m].
+    z : ndarray, shape (M,)
+        Heights above the sea bed, 0 <= z <= d [m].
+
+    Returns
+    -------
+    ndarray, shape (M, P)
+    """
+    kz = np.outer(z, k)
+    kd = k[None, :] * depth
+    sign = 1.0 if kind == "cosh" else -1.0
+    # cosh(a)/sinh(b) = exp(a - b) (1 +- exp(-2a)) / (1 - exp(-2b))
+    with np.errstate(divide="ignore", invalid="ignore"):
+        r = np.exp(kz - kd) * (1.0 + sign * np.exp(-2.0 * kz)) / (-np.expm1(-2.0 * kd))
+    return r
+
+
+@dataclass
+class WaveField:
+    """One realisation of a Pierson-Moskowitz sea, Borgman-discretised.
+
+    Attributes
+    ----------
+    omega : ndarray, shape (P,)
+        Component frequencies, midpoints of the equal-area bands [rad/s].
+    k : ndarray, shape (P,)
+        Wavenumbers from the finite-depth dispersion relation [rad/m].
+    amplitude : ndarray, shape (P,)
+        Elevation amplitudes sqrt(2 * band variance) [m].
+    phase : ndarray, shape (P,)
+        Random phases, uniform in [0, 2 pi) [rad].
+    depth : float
+        Water depth d [m].
+    """
+
+    omega: NDArray
+    k: NDArray
+    amplitude: NDArray
+    phase: NDArray
+    depth: float
+    significant_wave_height: float
+    seed: int
+
+    @classmethod
+    def pierson_moskowitz(cls, significant_wave_height: float, *, depth: float, components: int = 100,
+                          energy_fraction: float = 0.999, seed: int = 1,
+                          gravity: float = 9.81) -> "WaveField":
+        """Draw a sea of significant height H_s [m] over depth d [m] with ``seed``."""
+        rng = np.random.default_rng(seed)
+        phase = rng.uniform(0.0, 2.0 * math.pi, components)
+        if significant_wave_height <= 0.0:
+            zeros = np.zeros(components)
+            return cls(zeros, zeros.copy(), zeros.copy(), phase, depth, 0.0, seed)
+        edges, band_var = equal_area_frequencies(
+            significant_wave_height, components, energy_fraction=energy_fraction, gravity=gravity)
+        omega = 0.5 * (edges[1:] + edges[:-1])
+        k = wavenumber(omega, depth, gravity)
+        amplitude = np.full(components, math.sqrt(2.0 * band_var))
+        return cls(omega, k, amplitude, phase, depth, significant_wave_height, seed)
+
+    @property
+    def variance(self) -> float:
+        """Elevation variance of the discretised sea, sum of a^2/2 [m^2]."""
+        return float(np.sum(self.amplitude**2) / 2.0)
+
+    def phases(self, t: float) -> NDArray:
+        """Component phases Delta_p - omega_p t at the tether (y = 0), shape (P,) [rad]."""
+        return self.phase - self.omega * t
+
+    def elevation(self, t: ArrayLike) -> NDArray:
+        """Surface elevation eta(t) above the anchor's vertical [m], same shape as ``t``."""
+        tt = np.asarray(t, dtype=float)
+        theta = self.phase[None, :] - np.outer(tt.ravel(), self.omega)
+        return (np.cos(theta) @ self.amplitude).reshape(tt.shape)
+
+    def depth_factors(self, z: ArrayLike) -> tuple[NDArray, NDArray]:
+        """Velocity amplitudes per component at heights ``z`` above the sea bed.
+
+        Returns
+        -------
+        horizontal, vertical : ndarray, shape (M, P)
+            a omega cosh(k z)/sinh(k d) and a omega sinh(k z)/sinh(k d) [m/s]; zero above the
+            still water level (z > d).
+        """
+        z = np.atleast_1d(np.asarray(z, dtype=float))
+        wet = (z <= self.depth)[:, None]
+        zc = np.clip(z, 0.0, self.depth)
+        aw = (self.amplitude * self.omega)[None, :]
+        with np.errstate(invalid="ignore"):
+            ch = np.where(self.k[None, :] > 0, depth_ratio(self.k, zc, self.depth, kind="cosh"), 0.0)
+            sh = np.where(self.k[None, :] > 0, depth_ratio(self.k, zc, self.depth, kind="sinh"), 0.0)
+        return np.where(wet, aw * ch, 0.0), np.where(wet, aw * sh, 0.0)
+
+    def kinematics(self, t: float, z: ArrayLike) -> tuple[NDArray, NDArray, NDArray, NDArray]:
+        """Particle velocities and accelerations at heights ``z`` above the sea bed (eqs. 2-3).
+
+        Returns
+        -------
+        w_y, w_x, dw_y, dw_x : ndarray, shape (M,)
+            Horizontal velocity W_y, vertical velocity W_x [m/s] and their time derivatives
+            [m/s^2]; zero above the still water level.
+        """
+        hor, ver = self.depth_factors(z)
+        theta = self.phases(t)
+        c, s = np.cos(theta), np.sin(theta)
+        return hor @ c, ver @ s, hor @ (self.omega * s), -(ver @ (self.omega * c))
+
+
+@njit(cache=True)
+def node_kinematics(t: float, omega: np.ndarray, phase: np.ndarray, horizontal: np.ndarray,
+                    vertical: np.ndarray, w_y: np.ndarray, w_x: np.ndarray, dw_y: np.ndarray,
+                    dw_x: np.ndarray, cos_buf: np.ndarray, sin_buf: np.ndarray) -> None:
+    """Compiled form of :meth:`WaveField.kinematics` for fixed points (the tether's nodes).
+
+    ``horizontal`` and ``vertical`` are the (M, P) factors of :meth:`WaveField.depth_factors`;
+    the outputs have shape (M,). One cos and one sin per component, then four small
+    matrix-vector products.
+    """
+    p_count = omega.shape[0]
+    for p in range(p_count):
+        theta = phase[p] - omega[p] * t
+        cos_buf[p] = math.cos(theta)
+        sin_buf[p] = math.sin(theta)
+    for i in range(horizontal.shape[0]):
+        a = 0.0
+        b = 0.0
+        c = 0.0
+        d = 0.0
+        for p in range(p_count):
+            hp = horizontal[i, p]
+            vp = vertical[i, p]
+            a += hp * cos_buf[p]
+            b += vp * sin_buf[p]
+            c += hp * omega[p] * sin_buf[p]
+            d -= vp * omega[p] * cos_buf[p]
+        w_y[i] = a
+        w_x[i] = b
+        dw_y[i] = c
+        dw_x[i] = d
+
+
+@njit(cache=True)
+def elevation_at(t: float, omega: np.ndarray, phase: np.ndarray, amplitude: np.ndarray) -> float:
+    """Surface elevation at the tether at time ``t`` [m] (compiled)."""
+    eta = 0.0
+    for p in range(omega.shape[0]):
+        eta += amplitude[p] * math.cos(phase[p] - omega[p] * t)
+    return eta
