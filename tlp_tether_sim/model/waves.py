@@ -174,7 +174,7 @@ class WaveField:
         """Draw a sea of significant height H_s [m] over depth d [m] with ``seed``."""
         rng = np.random.default_rng(seed)
         phase = rng.uniform(0.0, 2.0 * math.pi, components)
-        if significant_wave_height <= 0.0:
+        if significant_wave_height <= 0.0 or gravity <= 0.0:  # calm, or no gravity waves
             zeros = np.zeros(components)
             return cls(zeros, zeros.copy(), zeros.copy(), phase, depth, 0.0, seed)
         edges, band_var = equal_area_frequencies(

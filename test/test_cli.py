@@ -1,0 +1,66 @@
+"""The command line, as other programs use it (subprocess, JSON, CSV)."""
+
+import csv
+import json
+import math
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+CONFIG = ROOT / "config" / "tether.yaml"
+
+
+def run(*args, check=True):
+    return subprocess.run([sys.executable, "-m", "tlp_tether_sim", *args], capture_output=True,
+                          text=True, check=check, cwd=ROOT, timeout=300)
+
+
+def test_modes_json():
+    out = json.loads(run("modes", "--config", str(CONFIG), "--json").stdout)
+    assert set(out) >= {"static_tip_axial_displacement_m", "transverse_frequencies_hz",
+                        "axial_frequencies_hz", "nodes", "parameters"}
+    assert out["nodes"] == 14
+    t, a = out["transverse_frequencies_hz"], out["axial_frequencies_hz"]
+    assert t == sorted(t) and a == sorted(a) and len(t) >= 3
+    p = out["parameters"]
+    # the static stretch reported is T L / EA + p L^2 / 2 EA of the parameters reported
+    ea = p["youngs_modulus"] * math.pi / 4 * (p["outer_diameter"] ** 2 - p["inner_diameter"] ** 2)
+    m = p["density"] * ea / p["youngs_modulus"]
+    pw = (p["fluid_density"] * math.pi / 4 * p["buoyancy_diameter"] ** 2 - m) * p["gravity"]
+    expected = (p["tension"] * p["length"] + pw * p["length"] ** 2 / 2) / ea
+    assert out["static_tip_axial_displacement_m"] == pytest.approx(expected, rel=1e-9)
+
+
+def test_modes_set_and_nodes_shorthand():
+    a = json.loads(run("modes", "--config", str(CONFIG), "--json", "--nodes", "28",
+                       "--set", "tension=2.0e7", "--set", "base_spring_stiffness=.inf").stdout)
+    assert a["nodes"] == 28
+    assert a["parameters"]["tension"] == 2.0e7
+    assert a["parameters"]["base_spring_stiffness"] == "inf"
+
+
+def test_bad_parameter_is_a_clear_error():
+    r = run("modes", "--config", str(CONFIG), "--set", "nodes=3", check=False)
+    assert r.returncode == 2
+    assert "nodes" in r.stderr and "3" in r.stderr and "[4, 5000]" in r.stderr
+    r = run("modes", "--config", str(CONFIG), "--set", "typo_name=1", check=False)
+    assert r.returncode == 2 and "typo_name" in r.stderr
+
+
+def test_simulate_writes_csv_with_header(tmp_path):
+    out = tmp_path / "run.csv"
+    r = run("simulate", "--config", str(CONFIG), "--duration", "20", "--out", str(out),
+            "--set", "significant_wave_height=12")
+    assert "max total stress" in r.stdout
+    rows = list(csv.DictReader(out.open()))
+    assert len(rows) == 1000
+    assert list(rows[0]) == ["time_s", "tip_axial_displacement_m", "tip_transverse_displacement_m",
+                             "max_axial_stress_pa", "max_bending_stress_pa", "max_total_stress_pa",
+                             "tension_n", "wave_elevation_m"]
+    assert float(rows[-1]["time_s"]) == pytest.approx(20.0)
+    assert float(rows[0]["tension_n"]) == pytest.approx(1562.5 * 9810)
+    meta = json.loads(out.with_suffix(".json").read_text())
+    assert meta["parameters"]["significant_wave_height"] == 12.0

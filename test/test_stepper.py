@@ -1,0 +1,180 @@
+"""Time stepping: energy, free vibration against the modes, time-step convergence, failures."""
+
+import math
+
+import numpy as np
+import pytest
+from scipy import signal
+
+from tlp_tether_sim.model import (Beam, SimulationError, Stepper, load_preset,
+                                  natural_frequencies)
+from tlp_tether_sim.model.morison import morison_coefficients, morison_load
+
+from helpers import vacuum_rod
+
+
+def _mode_state(stepper, shape, amplitude):
+    """Static state plus a transverse mode shape scaled to ``amplitude`` at the tip [m]."""
+    q = stepper.q.copy()
+    q[1::2] += amplitude * shape / shape[-1]
+    return q
+
+
+def test_energy_is_conserved_with_loads_and_damping_off():
+    # tether in vacuum, no gravity, constant dead-load tension, no numerical damping
+    p = load_preset("tether", fluid_density=0.0, gravity=0.0, significant_wave_height=0.0,
+                    rho_infinity=1.0, nodes=20, time_step=0.02)
+    s = Stepper(p)
+    e_static = s.energy()
+    modes = natural_frequencies(s.beam, p.tension)
+    s.set_state(_mode_state(s, modes.transverse_shapes[:, 0], 2.0), np.zeros(2 * p.nodes))
+    e0 = s.energy()
+    vib = e0 - e_static
+    period = 1.0 / modes.transverse_hz[0]
+    steps = int(30 * period / p.time_step)          # 30 transverse periods, ~1500 axial ones
+    energies = []
+    for _ in range(30):
+        s.advance(p.tension, steps=steps // 30)
+        energies.append(s.energy())
+    drift = np.max(np.abs(np.array(energies) - e0)) / vib
+    assert vib > 0
+    assert drift < 2e-3
+
+
+def test_numerical_damping_only_removes_energy():
+    p = load_preset("tether", fluid_density=0.0, gravity=0.0, rho_infinity=0.5, nodes=20)
+    s = Stepper(p)
+    modes = natural_frequencies(s.beam, p.tension)
+    s.set_state(_mode_state(s, modes.transverse_shapes[:, 1], 1.0), np.zeros(2 * p.nodes))
+    e0 = s.energy()
+    s.advance(p.tension, steps=2000)
+    assert s.energy() < e0
+
+
+def _peak_frequency(x, dt):
+    f, pxx = signal.welch(x - x.mean(), fs=1.0 / dt, nperseg=min(len(x), 2**15))
+    return f[np.argmax(pxx)], f[1] - f[0]
+
+
+def test_free_decay_peak_matches_first_transverse_mode():
+    p = load_preset("tether", significant_wave_height=0.0, nodes=20, time_step=0.05)
+    s = Stepper(p)
+    modes = natural_frequencies(s.beam, p.tension)
+    s.set_state(_mode_state(s, modes.transverse_shapes[:, 0], 0.5), np.zeros(2 * p.nodes))
+    rec = s.advance(p.tension, steps=int(1200 / p.time_step))
+    v = rec[:, 2]
+    f_peak, df = _peak_frequency(v, p.time_step)
+    assert f_peak == pytest.approx(modes.transverse_hz[0], abs=max(df, 0.01 * f_peak))
+    assert np.abs(v[-2000:]).max() < 0.5 * np.abs(v[:2000]).max()  # drag damps it
+
+
+def test_tension_step_rings_at_first_axial_mode():
+    p = load_preset("tether", significant_wave_height=0.0, nodes=20, time_step=0.005,
+                    rho_infinity=1.0)
+    s = Stepper(p)
+    modes = natural_frequencies(s.beam, p.tension * 1.1)
+    rec = s.advance(p.tension * 1.1, steps=16384)
+    f_peak, df = _peak_frequency(rec[:, 1], p.time_step)
+    assert f_peak == pytest.approx(modes.axial_hz[0], abs=max(df, 0.01 * f_peak))
+    # it rings about the new static stretch
+    assert rec[:, 1].mean() == pytest.approx(modes.static[-2], rel=2e-3)
+
+
+def test_string_vibrates_at_string_frequency():
+    p = vacuum_rod(tension=1.0e5, nodes=40, time_step=0.02, rho_infinity=1.0)
+    s = Stepper(p)
+    x = s.beam.x[1:] / p.length
+    s.set_state(_mode_state(s, np.sin(math.pi * x / 2), 0.5), np.zeros(2 * p.nodes))
+    rec = s.advance(p.tension, steps=2**14)
+    f_peak, df = _peak_frequency(rec[:, 2], p.time_step)
+    exact = math.sqrt(p.tension / p.mass_per_length) / (4 * p.length)
+    assert f_peak == pytest.approx(exact, abs=max(df, 0.01 * exact))
+
+
+@pytest.mark.parametrize("preset,duration", [("tether", 300.0), ("lab_beam", 15.0)])
+def test_halving_the_time_step_changes_peaks_by_less_than_one_percent(preset, duration):
+    base = load_preset(preset)
+    peaks = []
+    for dt in (base.time_step, base.time_step / 2):
+        p = base.replace(time_step=dt)
+        rec = Stepper(p).advance(p.tension, steps=int(round(duration / dt)))
+        peaks.append((np.abs(rec[:, 2]).max(), rec[:, 5].max(), np.abs(rec[:, 1]).max()))
+    (v1, s1, u1), (v2, s2, u2) = peaks
+    assert v1 == pytest.approx(v2, rel=0.01)
+    assert s1 == pytest.approx(s2, rel=0.01)
+    assert u1 == pytest.approx(u2, rel=0.01)
+
+
+def test_same_seed_same_history_other_seed_other_history():
+    p = load_preset("tether", nodes=10)
+    a = Stepper(p).advance(p.tension, steps=500)
+    b = Stepper(p).advance(p.tension, steps=500)
+    c = Stepper(p.replace(wave_seed=2)).advance(p.tension, steps=500)
+    assert np.array_equal(a, b)
+    assert not np.allclose(a[:, 2], c[:, 2])
+
+
+def test_step_by_step_equals_advance():
+    p = load_preset("tether", nodes=10)
+    tensions = p.tension * (1 + 0.05 * np.sin(np.arange(200) * 0.1))
+    rec = Stepper(p).advance(tensions)
+    s = Stepper(p)
+    for t in tensions:
+        s.step(t)
+    assert s.tip.transverse == pytest.approx(rec[-1, 2], rel=1e-12)
+    assert s.stress_maxima()[2] == pytest.approx(rec[-1, 5], rel=1e-12)
+    assert s.time == pytest.approx(rec[-1, 0])
+
+
+def test_divergence_is_detected_and_reset_recovers():
+    # far beyond the buckling load, in calm water: the solution runs away
+    p = load_preset("tether", nodes=14, significant_wave_height=0.0, tension_min=-1e9)
+    s = Stepper(p)
+    q = s.q.copy()
+    q[1::2] = 0.01 * s.beam.x[1:] / p.length
+    s.set_state(q, np.zeros_like(q))
+    with pytest.raises(SimulationError) as err:
+        s.advance(-5.0e8, steps=20000)
+    assert s.status == "failed"
+    assert np.all(np.isfinite(err.value.records))
+    with pytest.raises(SimulationError):
+        s.step(p.tension)
+    s.reset()
+    assert s.status == "running"
+    s.advance(p.tension, steps=10)
+    assert math.isfinite(s.tip.axial)
+
+
+def test_non_finite_tension_is_refused():
+    s = Stepper(load_preset("tether", nodes=8))
+    with pytest.raises(ValueError):
+        s.step(float("nan"))
+    assert s.status == "running"
+
+
+def test_morison_force_on_a_fixed_cylinder_in_steady_flow():
+    cd, cm, ca = morison_coefficients(drag_coefficient=1.2, inertia_coefficient=2.0,
+                                      added_mass_coefficient=1.0, fluid_density=1025.0,
+                                      drag_diameter=1.0, buoyancy_diameter=1.0)
+    for u in (0.5, -2.0):
+        f = morison_load(u, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, cd, cm, ca)
+        assert f == pytest.approx(0.5 * 1.2 * 1025.0 * 1.0 * u * abs(u), rel=1e-14)
+    # accelerating flow: Froude-Krylov plus added mass = C_m rho A du/dt
+    f = morison_load(0.0, 0.0, 0.3, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, cd, cm, ca)
+    assert f == pytest.approx(2.0 * 1025.0 * math.pi / 4 * 0.3, rel=1e-14)
+    # a cylinder moving with the flow feels no drag (relative velocity)
+    assert morison_load(1.5, 0.0, 0.0, 0.0, 0.0, 1.5, 0.0, 0.0, 0.0, cd, cm, ca) == 0.0
+
+
+def test_outputs_shapes_and_units():
+    p = load_preset("tether", nodes=12)
+    s = Stepper(p)
+    s.advance(p.tension, steps=50)
+    axial, bending, total = s.stresses()
+    assert axial.shape == bending.shape == total.shape == (13,)
+    assert np.all(total >= np.abs(axial))
+    # axial stress near T / A at the top
+    assert axial[-1] == pytest.approx(p.tension / p.area, rel=0.05)
+    z, v = s.shape()
+    assert z[0] == 0.0 and v[0] == 0.0 and z[-1] == pytest.approx(p.length, rel=1e-2)
+    assert math.isfinite(s.wave_elevation)

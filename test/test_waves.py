@@ -1,0 +1,110 @@
+"""Pierson-Moskowitz spectrum, Borgman discretisation, dispersion and kinematics."""
+
+import math
+
+import numpy as np
+import pytest
+from scipy import integrate, signal
+
+from tlp_tether_sim.model.waves import (WaveField, equal_area_frequencies, node_kinematics,
+                                        pm_cumulative, pm_peak_frequency, pm_spectrum, wavenumber)
+
+G = 9.81
+
+
+@pytest.mark.parametrize("hs", [0.3957, 9.0, 15.0, 20.0])
+def test_spectrum_integral_is_hs2_over_16(hs):
+    total, _ = integrate.quad(lambda w: pm_spectrum(np.array([w]), hs)[0], 0, np.inf, limit=400)
+    assert total == pytest.approx(hs**2 / 16, rel=1e-6)
+
+
+@pytest.mark.parametrize("hs", [0.3957, 15.0])
+def test_peak_frequency_closed_form_and_numeric(hs):
+    w = np.linspace(0.01, 20, 400001)
+    numeric = w[np.argmax(pm_spectrum(w, hs))]
+    assert numeric == pytest.approx(pm_peak_frequency(hs), rel=1e-4)
+    # 0.4 sqrt(g/Hs) is the textbook form of (4B/5)^(1/4)
+    assert pm_peak_frequency(hs) == pytest.approx((0.8 * 4 * 0.0081 * G**2 / hs**2) ** 0.25)
+
+
+def test_lab_sea_peaks_at_2_rad_s_as_the_paper_says():
+    assert pm_peak_frequency(0.3957) == pytest.approx(2.0, abs=0.005)
+
+
+def test_equal_area_bands_have_equal_area():
+    edges, band_var = equal_area_frequencies(15.0, 50, energy_fraction=0.999)
+    areas = np.diff(pm_cumulative(edges, 15.0))
+    assert np.allclose(areas, band_var, rtol=1e-10)
+    assert pm_cumulative(edges[-1:], 15.0)[0] == pytest.approx(0.999 * 15.0**2 / 16, rel=1e-12)
+
+
+def test_discrete_variance_and_synthesised_record():
+    hs = 15.0
+    sea = WaveField.pierson_moskowitz(hs, depth=325.0, components=200, seed=7)
+    assert sea.variance == pytest.approx(0.999 * hs**2 / 16, rel=1e-12)
+    fs = 4.0
+    t = np.arange(0, 40000.0, 1 / fs)
+    eta = sea.elevation(t)
+    # sample variance of one long record: within 3 % of Hs^2/16
+    assert np.var(eta) == pytest.approx(hs**2 / 16, rel=0.03)
+    # Welch's estimate of the record's spectrum holds the PM energy between 0.5 and 2 w_peak
+    f, pxx = signal.welch(eta, fs=fs, nperseg=8192)
+    w, s = 2 * np.pi * f, pxx / (2 * np.pi)
+    wp = pm_peak_frequency(hs)
+    band = (w >= 0.5 * wp) & (w <= 2 * wp)
+    measured = np.trapezoid(s[band], w[band])
+    expected = float(np.diff(pm_cumulative(np.array([0.5 * wp, 2 * wp]), hs))[0])
+    assert measured == pytest.approx(expected, rel=0.05)
+    assert w[np.argmax(s)] == pytest.approx(wp, rel=0.15)
+
+
+def test_independent_phases_reproducible_by_seed():
+    a = WaveField.pierson_moskowitz(9.0, depth=325.0, seed=3)
+    b = WaveField.pierson_moskowitz(9.0, depth=325.0, seed=3)
+    c = WaveField.pierson_moskowitz(9.0, depth=325.0, seed=4)
+    assert np.array_equal(a.phase, b.phase)
+    assert not np.array_equal(a.phase, c.phase)
+    assert np.unique(a.phase).size == a.phase.size  # one phase per component
+
+
+def test_dispersion_limits_and_residual():
+    w = np.array([1.0, 2.0, 5.0])
+    assert np.allclose(wavenumber(w, 5000.0), w**2 / G, rtol=1e-12)          # deep
+    ws = np.array([0.001, 0.002])
+    assert np.allclose(wavenumber(ws, 10.0), ws / np.sqrt(G * 10.0), rtol=1e-5)  # shallow
+    w = np.linspace(0.05, 3.0, 50)
+    k = wavenumber(w, 325.0)
+    assert np.allclose(G * k * np.tanh(k * 325.0), w**2, rtol=1e-12)
+
+
+def test_kinematics_derivatives_and_compiled_form():
+    sea = WaveField.pierson_moskowitz(15.0, depth=325.0, components=60, seed=2)
+    z = np.array([10.0, 150.0, 270.0, 324.0, 330.0])
+    t, dt = 123.4, 1e-4
+    wy, wx, dwy, dwx = sea.kinematics(t, z)
+    wy_p, wx_p, _, _ = sea.kinematics(t + dt, z)
+    wy_m, wx_m, _, _ = sea.kinematics(t - dt, z)
+    assert np.allclose(dwy, (wy_p - wy_m) / (2 * dt), rtol=1e-6, atol=1e-9)
+    assert np.allclose(dwx, (wx_p - wx_m) / (2 * dt), rtol=1e-6, atol=1e-9)
+    assert wy[-1] == wx[-1] == dwy[-1] == dwx[-1] == 0.0  # above the surface
+    assert abs(wy[-2]) > abs(wy[0])                        # decays with depth
+    hor, ver = sea.depth_factors(z)
+    out = [np.zeros(z.size) for _ in range(4)]
+    node_kinematics(t, sea.omega, sea.phase, hor, ver, *out, np.zeros(60), np.zeros(60))
+    for mine, ref in zip(out, (wy, wx, dwy, dwx)):
+        assert np.allclose(mine, ref, rtol=1e-12, atol=1e-15)
+
+
+def test_surface_velocity_matches_elevation_rate_in_deep_water():
+    # Linear theory, deep water: W_y at the surface = omega * a cos(theta); check against eqs. 2-3
+    sea = WaveField.pierson_moskowitz(5.0, depth=3000.0, components=40, seed=5)
+    theta = sea.phases(10.0)
+    wy = sea.kinematics(10.0, np.array([3000.0]))[0][0]
+    assert wy == pytest.approx(np.sum(sea.amplitude * sea.omega * np.cos(theta)), rel=1e-9)
+
+
+def test_calm_sea_is_zero():
+    sea = WaveField.pierson_moskowitz(0.0, depth=100.0, seed=1)
+    assert sea.variance == 0.0
+    assert np.all(sea.elevation(np.linspace(0, 10, 5)) == 0.0)
+    assert math.isfinite(float(np.sum(sea.depth_factors(np.array([50.0]))[0])))

@@ -1,0 +1,194 @@
+"""Command line: ``python -m tlp_tether_sim {modes,simulate,...}`` (offline, no ROS needed).
+
+Every model parameter can be set by the name it has in the YAML files, ``--set NAME=VALUE``
+(SI units, see README); ``--nodes N`` is a shorthand for ``--set nodes=N``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import json
+import sys
+from pathlib import Path
+from typing import Any, Sequence
+
+import numpy as np
+import yaml
+
+from . import __version__
+from .model import (RECORD_COLUMNS, RECORD_UNITS, Beam, ParameterError, SimulationError, Stepper,
+                    TetherParameters, load_parameter_file, natural_frequencies)
+from .model.presets import preset_path
+
+#: CSV column names: the record columns with their unit.
+CSV_COLUMNS = tuple(f"{c}_{u.replace('/', '_per_').lower()}" for c, u in zip(RECORD_COLUMNS, RECORD_UNITS))
+
+
+def parse_sets(items: Sequence[str]) -> dict[str, Any]:
+    """``["nodes=50", "base_spring_stiffness=.inf"]`` -> ``{"nodes": 50, ...}`` (YAML scalars)."""
+    out: dict[str, Any] = {}
+    for item in items:
+        name, sep, text = item.partition("=")
+        if not sep or not name:
+            raise ParameterError(f"--set expects NAME=VALUE, got {item!r}")
+        out[name.strip()] = yaml.safe_load(text) if text.strip() else text
+    return out
+
+
+def load_params(args: argparse.Namespace) -> TetherParameters:
+    """Parameters from ``--config`` (or ``--preset``), ``--set`` and ``--nodes``."""
+    overrides = parse_sets(args.set or [])
+    if getattr(args, "nodes", None) is not None:
+        overrides["nodes"] = args.nodes
+    path = args.config or preset_path(args.preset)
+    return load_parameter_file(path, overrides)
+
+
+def _add_model_options(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--config", type=Path, help="ROS 2 parameter file (e.g. config/tether.yaml)")
+    p.add_argument("--preset", default="tether", help="preset name when --config is not given "
+                   "(tether, lab_beam)")
+    p.add_argument("--set", action="append", metavar="NAME=VALUE",
+                   help="override a parameter by its YAML name, SI units (repeatable)")
+    p.add_argument("--nodes", type=int, help="shorthand for --set nodes=N")
+
+
+def _json_safe(value: Any) -> Any:
+    """Non-finite floats as JSON can carry them: inf as the string "inf", NaN as null."""
+    if isinstance(value, float) and not np.isfinite(value):
+        return None if np.isnan(value) else ("inf" if value > 0 else "-inf")
+    if isinstance(value, dict):
+        return {k: _json_safe(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [_json_safe(v) for v in value]
+    return value
+
+
+def modes_report(params: TetherParameters, count: int = 5) -> dict[str, Any]:
+    """Static tip stretch and the lowest natural frequencies, as the JSON of ``modes --json``."""
+    modes = natural_frequencies(Beam.from_parameters(params), params.tension)
+    return _json_safe({
+        "static_tip_axial_displacement_m": float(modes.static[-2]),
+        "transverse_frequencies_hz": [float(f) for f in modes.transverse_hz[:count]],
+        "axial_frequencies_hz": [float(f) for f in modes.axial_hz[:count]],
+        "nodes": params.nodes,
+        "parameters": params.to_dict(),
+    })
+
+
+def cmd_modes(args: argparse.Namespace) -> int:
+    params = load_params(args)
+    report = modes_report(params, args.count)
+    if args.json:
+        json.dump(report, sys.stdout, indent=2, allow_nan=False)
+        print()
+        return 0
+    print(f"tether: L = {params.length:g} m, N = {params.nodes}, T = {params.tension:.6g} N")
+    print(f"static tip axial displacement: {report['static_tip_axial_displacement_m']:.6g} m")
+    print("transverse frequencies [Hz]: " + ", ".join(f"{f:.5g}" for f in report["transverse_frequencies_hz"]))
+    print("axial frequencies [Hz]:      " + ", ".join(f"{f:.5g}" for f in report["axial_frequencies_hz"]))
+    return 0
+
+
+def simulate(params: TetherParameters, duration: float, *, progress: bool = False,
+             chunk_steps: int = 2000, tension_law=None) -> np.ndarray:
+    """Run ``duration`` seconds as fast as possible; rows of :data:`RECORD_COLUMNS`.
+
+    Parameters
+    ----------
+    tension_law : callable, optional
+        ``law(times, tip_transverse) -> tensions`` for each chunk of steps (times shape (S,) [s]);
+        default: the constant ``params.tension``.
+    """
+    stepper = Stepper(params)
+    total = int(round(duration / params.time_step))
+    rows = []
+    bar = None
+    if progress:
+        from tqdm import tqdm
+
+        bar = tqdm(total=total, unit="step", desc="simulate", file=sys.stderr)
+    done = 0
+    while done < total:
+        n = min(chunk_steps, total - done)
+        if tension_law is None:
+            tensions = np.full(n, params.tension)
+        else:
+            times = stepper.time + params.time_step * np.arange(n)
+            tensions = tension_law(times, stepper.tip.transverse)
+        try:
+            rows.append(stepper.advance(tensions))
+        except SimulationError as err:
+            if bar:
+                bar.close()
+            rows.append(err.records)
+            failure = SimulationError(f"{err}; {sum(len(r) for r in rows)} steps kept")
+            failure.records = np.concatenate(rows)
+            raise failure from err
+        done += n
+        if bar:
+            bar.update(n)
+    if bar:
+        bar.close()
+    return np.concatenate(rows) if rows else np.zeros((0, len(RECORD_COLUMNS)))
+
+
+def write_csv(path: Path, records: np.ndarray, params: TetherParameters, every: int = 1) -> None:
+    """CSV with a header row (names carry units) and a JSON sidecar with every parameter."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    with open(path, "w", newline="", encoding="utf-8") as fh:
+        w = csv.writer(fh)
+        w.writerow(CSV_COLUMNS)
+        for row in records[::every]:
+            w.writerow([f"{x:.9g}" for x in row])
+    meta = {"tlp_tether_sim": __version__, "columns": CSV_COLUMNS,
+            "parameters": _json_safe(params.to_dict())}
+    path.with_suffix(".json").write_text(json.dumps(meta, indent=2, allow_nan=False) + "\n")
+
+
+def cmd_simulate(args: argparse.Namespace) -> int:
+    params = load_params(args)
+    try:
+        records = simulate(params, args.duration, progress=sys.stderr.isatty())
+        code = 0
+    except SimulationError as err:
+        print(f"error: {err}", file=sys.stderr)
+        records, code = err.records, 3
+    write_csv(args.out, records, params, args.every)
+    if len(records):
+        print(f"wrote {args.out} ({len(records[::args.every])} rows, {records[-1, 0]:.6g} s): "
+              f"max |v(L)| = {np.abs(records[:, 2]).max():.4g} m, "
+              f"max |u(L)| = {np.abs(records[:, 1]).max():.4g} m, "
+              f"max total stress = {records[:, 5].max() / 1e6:.4g} MPa")
+    return code
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(prog="python -m tlp_tether_sim", description=__doc__,
+                                     formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--version", action="version", version=__version__)
+    sub = parser.add_subparsers(dest="command", required=True)
+
+    p = sub.add_parser("modes", help="static stretch and natural frequencies")
+    _add_model_options(p)
+    p.add_argument("--json", action="store_true", help="machine-readable output")
+    p.add_argument("--count", type=int, default=5, help="frequencies to list of each kind")
+    p.set_defaults(func=cmd_modes)
+
+    p = sub.add_parser("simulate", help="time history to CSV, as fast as possible")
+    _add_model_options(p)
+    p.add_argument("--duration", type=float, required=True, help="simulated time [s]")
+    p.add_argument("--out", type=Path, required=True, help="CSV file to write")
+    p.add_argument("--every", type=int, default=1, help="write every K-th step")
+    p.set_defaults(func=cmd_simulate)
+    return parser
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    args = build_parser().parse_args(argv)
+    try:
+        return args.func(args)
+    except (ParameterError, FileNotFoundError) as err:
+        print(f"error: {err}", file=sys.stderr)
+        return 2
