@@ -170,6 +170,9 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("--version", action="version", version=__version__)
     sub = parser.add_subparsers(dest="command", required=True)
 
+    sub.add_parser("live", help="simulator + controller + monitor over ROS 2 in one process "
+                   "(options: --duration S, then --ros-args ...)")
+
     p = sub.add_parser("modes", help="static stretch and natural frequencies")
     _add_model_options(p)
     p.add_argument("--json", action="store_true", help="machine-readable output")
@@ -186,6 +189,11 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
+    argv = list(sys.argv[1:] if argv is None else argv)
+    if argv[:1] == ["live"]:  # ROS arguments pass through untouched
+        from .nodes.live import main as live_main
+
+        return live_main(argv[1:])
     args = build_parser().parse_args(argv)
     try:
         return args.func(args)

@@ -318,5 +318,5 @@ class TetherParameters:
 # Parameters of the simulator node that share the YAML files but are not model inputs.
 NODE_ONLY = (
     "preset", "real_time_factor", "publish_rate", "shape_rate", "publish_clock",
-    "qos_depth", "qos_reliability", "diagnostics_rate", "max_tip_displacement",
+    "diagnostics_rate", "max_steps_per_tick", "frame_id", "use_sim_time",
 )

@@ -18,7 +18,8 @@ from .parameters import NODE_ONLY, ParameterError, TetherParameters
 PRESETS = {"tether": "tether.yaml", "lab_beam": "lab_beam.yaml"}
 
 #: Parameters of the controller node; they may share a file with the simulator's.
-CONTROLLER_ONLY = ("mode", "rate", "amplitude", "frequency", "step_fraction", "threshold")
+CONTROLLER_ONLY = ("mode", "rate", "amplitude", "frequency", "step_fraction", "threshold",
+                   "feedback_period", "max_raise")
 
 
 def config_dir() -> Path:

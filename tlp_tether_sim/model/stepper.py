@@ -30,7 +30,7 @@ from numba import njit
 from .banded import HALF_BANDWIDTH, band_lu, band_solve
 from .beam import Beam, add_tangent, internal_force, stress_profile
 from .morison import morison_load
-from .parameters import TetherParameters
+from .parameters import SPEC_BY_NAME, ParameterError, TetherParameters
 from .statics import static_equilibrium
 from .waves import WaveField, elevation_at, node_kinematics
 
@@ -303,16 +303,25 @@ class Stepper:
         self.time = float(time)
         self.qdd = self.acceleration(self.q, self.qd, self.time, self.tension)
 
-    def update_sea_state(self, significant_wave_height: float | None = None,
-                         seed: int | None = None) -> None:
-        """Change the sea state without restarting the tether (live change) [m]."""
-        changes = {}
-        if significant_wave_height is not None:
-            changes["significant_wave_height"] = significant_wave_height
-        if seed is not None:
-            changes["wave_seed"] = int(seed)
-        self.params = self.params.replace(**changes)
-        self._make_waves()
+    def update(self, **changes) -> None:
+        """Apply live-changeable parameters without restarting (sea state, Morison coefficients).
+
+        Raises
+        ------
+        ParameterError
+            If a value is invalid, or the parameter cannot change while running (see
+            ``Spec.live``); nothing is changed then.
+        """
+        frozen = [k for k in changes if k in SPEC_BY_NAME and not SPEC_BY_NAME[k].live]
+        if frozen:
+            raise ParameterError(f"parameter(s) {', '.join(frozen)} cannot change while running; "
+                                 "restart with the new value")
+        old = self.params
+        self.params = old.replace(**changes)  # validates
+        self.beam = Beam.from_parameters(self.params)
+        if any(getattr(old, k) != getattr(self.params, k)
+               for k in ("significant_wave_height", "wave_seed")):
+            self._make_waves()
 
     def _make_waves(self) -> None:
         p = self.params

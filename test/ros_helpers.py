@@ -1,0 +1,64 @@
+"""In-process rclpy helpers: private contexts and bounded spinning (no sleeps)."""
+
+from __future__ import annotations
+
+import time
+from contextlib import contextmanager
+from typing import Callable
+
+import rclpy
+from rclpy.executors import SingleThreadedExecutor
+from rclpy.node import Node
+
+
+@contextmanager
+def ros_context():
+    """A private, initialised rclpy Context and an executor bound to it."""
+    context = rclpy.Context()
+    rclpy.init(context=context)
+    executor = SingleThreadedExecutor(context=context)
+    try:
+        yield context, executor
+    finally:
+        executor.shutdown()
+        rclpy.try_shutdown(context=context)
+
+
+def spin_until(executor, predicate: Callable[[], bool], timeout: float) -> bool:
+    """Spin until ``predicate()`` holds or ``timeout`` wall seconds pass; returns predicate()."""
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        if predicate():
+            return True
+        executor.spin_once(timeout_sec=0.02)
+    return predicate()
+
+
+def spin_for(executor, seconds: float) -> None:
+    """Spin for a bounded wall time."""
+    deadline = time.monotonic() + seconds
+    while time.monotonic() < deadline:
+        executor.spin_once(timeout_sec=0.01)
+
+
+class Probe(Node):
+    """Collects messages of given topics: ``probe.msgs[topic]`` lists (wall time, msg)."""
+
+    def __init__(self, context, topics: dict, name: str = "probe", depth: int = 5000) -> None:
+        super().__init__(name, context=context)
+        self.msgs: dict[str, list] = {t: [] for t in topics}
+        for topic, mtype in topics.items():
+            self.create_subscription(
+                mtype, topic, lambda m, t=topic: self.msgs[t].append((time.monotonic(), m)), depth)
+
+    def last(self, topic: str):
+        return self.msgs[topic][-1][1] if self.msgs[topic] else None
+
+
+def call(executor, node: Node, srv_type, name: str, request, timeout: float = 10.0):
+    """Call a service and spin until the answer (bounded)."""
+    client = node.create_client(srv_type, name)
+    assert spin_until(executor, client.service_is_ready, timeout), f"service {name} not ready"
+    future = client.call_async(request)
+    assert spin_until(executor, future.done, timeout), f"service {name} did not answer"
+    return future.result()

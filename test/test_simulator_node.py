@@ -1,0 +1,219 @@
+"""The simulator node in-process: topics, commands, services, parameters, namespaces, pacing."""
+
+import math
+import time
+
+import numpy as np
+import pytest
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
+from geometry_msgs.msg import Vector3Stamped
+from nav_msgs.msg import Path
+from rclpy.parameter import Parameter
+from std_msgs.msg import Float64
+from std_srvs.srv import SetBool, Trigger
+
+from tlp_tether_sim.model import Beam, load_preset, static_equilibrium
+from tlp_tether_sim.nodes.ros_time import from_msg
+from tlp_tether_sim.nodes.simulator import Simulator
+
+from ros_helpers import Probe, call, ros_context, spin_for, spin_until
+
+TOPICS = {"tip_displacement": Vector3Stamped, "stress/total": Float64, "stress/bending": Float64,
+          "stress/axial": Float64, "tension": Float64, "wave_elevation": Float64,
+          "tether_shape": Path, "/diagnostics": DiagnosticArray}
+
+
+def make_sim(context, namespace="", **params):
+    overrides = [Parameter(k, value=v) for k, v in params.items()]
+    return Simulator(context=context, namespace=namespace, parameter_overrides=overrides)
+
+
+def diag_values(msg):
+    st = msg.status[0]
+    return st.level, st.message, {kv.key: kv.value for kv in st.values}
+
+
+def test_publishes_stamped_outputs_that_advance_in_sim_time():
+    with ros_context() as (ctx, ex):
+        sim = make_sim(ctx, real_time_factor=0.0)
+        probe = Probe(ctx, TOPICS)
+        for n in (sim, probe):
+            ex.add_node(n)
+        assert spin_until(ex, lambda: len(probe.msgs["tip_displacement"]) > 50
+                          and probe.msgs["tether_shape"] and probe.msgs["/diagnostics"], 30)
+        tips = [m for _, m in probe.msgs["tip_displacement"]]
+        stamps = np.array([from_msg(m.header.stamp) for m in tips])
+        assert np.all(np.diff(stamps) > 0)
+        assert tips[0].header.frame_id == "tether_anchor"
+        p = sim.params
+        # static stretch at the pretension, z = u(L) (REP-103: z up)
+        u0 = static_equilibrium(Beam.from_parameters(p), p.tension)[-2]
+        assert tips[0].vector.z == pytest.approx(u0, rel=0.02)
+        assert all(math.isfinite(m.vector.x) for m in tips)
+        assert probe.last("tension").data == pytest.approx(p.tension)
+        total, axial = probe.last("stress/total").data, probe.last("stress/axial").data
+        assert total >= abs(axial) > 0.5 * p.tension / p.area
+        shape = probe.last("tether_shape")
+        assert len(shape.poses) == p.nodes + 1
+        assert shape.poses[-1].pose.position.z == pytest.approx(p.length, rel=0.01)
+        _, _, values = diag_values(probe.last("/diagnostics"))
+        assert float(values["achieved_real_time_factor"]) > 0
+
+
+def test_tension_command_changes_tension_and_static_stretch():
+    with ros_context() as (ctx, ex):
+        # paced (not as fast as possible) so that every message is delivered in order
+        sim = make_sim(ctx, real_time_factor=20.0, significant_wave_height=0.0)
+        probe = Probe(ctx, TOPICS)
+        pub = probe.create_publisher(Float64, "tension_command", 10)
+        for n in (sim, probe):
+            ex.add_node(n)
+        t1 = 2.0 * sim.params.tension
+        assert spin_until(ex, lambda: probe.msgs["tension"], 20)
+        pub.publish(Float64(data=t1))
+        assert spin_until(ex, lambda: probe.last("tension").data == t1, 20)
+        t_switch = from_msg(probe.last("tip_displacement").header.stamp)
+        # the step rings the undamped axial mode (~4.5 Hz, +-0.2 m): average 30 s of it
+        assert spin_until(ex, lambda: from_msg(probe.last("tip_displacement").header.stamp)
+                          > t_switch + 40.0, 60)
+        recent = [m.vector.z for _, m in probe.msgs["tip_displacement"]
+                  if from_msg(m.header.stamp) > t_switch + 10.0]
+        assert len(recent) > 1000
+        expected = static_equilibrium(Beam.from_parameters(sim.params), t1)[-2]
+        assert np.mean(recent) == pytest.approx(expected, rel=0.01)
+        assert sim.stepper.tension == t1
+
+
+@pytest.mark.parametrize("bad", [math.nan, math.inf, -1.0, 1.0e12])
+def test_bad_commands_are_refused_and_the_simulation_goes_on(bad):
+    with ros_context() as (ctx, ex):
+        sim = make_sim(ctx, real_time_factor=0.0)
+        probe = Probe(ctx, TOPICS)
+        pub = probe.create_publisher(Float64, "tension_command", 10)
+        for n in (sim, probe):
+            ex.add_node(n)
+        t0 = sim.params.tension
+        assert spin_until(ex, lambda: probe.msgs["tension"], 20)
+        pub.publish(Float64(data=bad))
+        assert spin_until(ex, lambda: sim.refused_commands == 1, 10)
+        count = len(probe.msgs["tip_displacement"])
+        assert spin_until(ex, lambda: len(probe.msgs["tip_displacement"]) > count + 20, 10)
+        assert probe.last("tension").data == t0
+        assert sim.stepper.status == "running"
+
+
+def test_pause_and_reset_services():
+    with ros_context() as (ctx, ex):
+        sim = make_sim(ctx, real_time_factor=0.0)
+        probe = Probe(ctx, TOPICS)
+        for n in (sim, probe):
+            ex.add_node(n)
+        assert spin_until(ex, lambda: sim.stepper.time > 5.0, 20)
+        res = call(ex, probe, SetBool, "pause", SetBool.Request(data=True))
+        assert res.success
+        spin_for(ex, 0.1)
+        frozen = sim.stepper.time
+        spin_for(ex, 0.5)
+        assert sim.stepper.time == frozen
+        assert call(ex, probe, SetBool, "pause", SetBool.Request(data=False)).success
+        assert spin_until(ex, lambda: sim.stepper.time > frozen + 1.0, 10)
+        before = {from_msg(m.header.stamp): m.vector.x for _, m in probe.msgs["tip_displacement"]}
+        res = call(ex, probe, Trigger, "reset", Trigger.Request())
+        assert res.success and "seed" in res.message
+        assert sim.stepper.time < frozen
+        count = len(probe.msgs["tip_displacement"])
+
+        def repeated():
+            return [(before[t], m.vector.x) for _, m in probe.msgs["tip_displacement"][count:]
+                    if (t := from_msg(m.header.stamp)) in before and t < 1.0]
+
+        # same seed: the restarted run repeats the first run, step for step
+        assert spin_until(ex, lambda: len(repeated()) > 5, 10)
+        assert all(a == b for a, b in repeated())
+
+
+def test_refused_parameter_change_keeps_the_old_value():
+    with ros_context() as (ctx, ex):
+        sim = make_sim(ctx, real_time_factor=0.0)
+        ex.add_node(sim)
+        results = sim.set_parameters([Parameter("nodes", value=30)])
+        assert not results[0].successful and "read-only" in results[0].reason.lower()
+        assert sim.get_parameter("nodes").value == 14 and sim.stepper.params.nodes == 14
+        results = sim.set_parameters([Parameter("significant_wave_height", value=-2.0)])
+        assert not results[0].successful
+        assert sim.stepper.params.significant_wave_height == 15.0
+        results = sim.set_parameters([Parameter("tension", value=1.0e12)])
+        assert not results[0].successful and "tension" in results[0].reason
+        assert sim.tension_now == sim.params.tension
+        # a live change that is safe takes effect
+        results = sim.set_parameters([Parameter("significant_wave_height", value=9.0)])
+        assert results[0].successful
+        assert sim.stepper.params.significant_wave_height == 9.0
+        assert sim.stepper.waves.significant_wave_height == 9.0
+
+
+def test_bad_parameter_at_start_up_is_refused_with_the_reason():
+    from tlp_tether_sim.model import ParameterError
+
+    with ros_context() as (ctx, _):
+        with pytest.raises(ParameterError, match="inner_diameter"):
+            make_sim(ctx, inner_diameter=2.0)
+        with pytest.raises(Exception, match="nodes"):
+            make_sim(ctx, nodes=2)
+
+
+def test_two_namespaces_do_not_hear_each_other():
+    with ros_context() as (ctx, ex):
+        a = make_sim(ctx, namespace="a", real_time_factor=0.0)
+        b = make_sim(ctx, namespace="b", real_time_factor=0.0)
+        probe = Probe(ctx, {"/a/tension": Float64, "/b/tension": Float64})
+        pub = probe.create_publisher(Float64, "/a/tension_command", 10)
+        for n in (a, b, probe):
+            ex.add_node(n)
+        assert spin_until(ex, lambda: probe.msgs["/a/tension"] and probe.msgs["/b/tension"], 20)
+        t1 = 1.2 * a.params.tension
+        pub.publish(Float64(data=t1))
+        assert spin_until(ex, lambda: probe.last("/a/tension").data == t1, 10)
+        spin_for(ex, 0.3)
+        assert probe.last("/b/tension").data == b.params.tension
+        assert b.tension_now == b.params.tension
+
+
+def test_divergence_is_reported_publishing_stops_and_reset_recovers():
+    with ros_context() as (ctx, ex):
+        sim = make_sim(ctx, real_time_factor=0.0, tension_min=-1.0e9, tension=-5.0e8,
+                       diagnostics_rate=20.0)
+        probe = Probe(ctx, TOPICS)
+        for n in (sim, probe):
+            ex.add_node(n)
+        assert spin_until(ex, lambda: sim.stepper.status == "failed", 60)
+        spin_for(ex, 0.3)  # deliver what was published before the failure
+        count = len(probe.msgs["tip_displacement"])
+        spin_for(ex, 0.5)
+        assert len(probe.msgs["tip_displacement"]) == count   # no numbers after the failure
+        assert all(math.isfinite(m.vector.x) for _, m in probe.msgs["tip_displacement"])
+        assert spin_until(ex, lambda: probe.msgs["/diagnostics"] and diag_values(
+            probe.last("/diagnostics"))[0] == DiagnosticStatus.ERROR, 5)
+        assert "diverged" in diag_values(probe.last("/diagnostics"))[1]
+        assert sim.set_parameters([Parameter("tension", value=1.5e7)])[0].successful
+        assert call(ex, probe, Trigger, "reset", Trigger.Request()).success
+        assert spin_until(ex, lambda: len(probe.msgs["tip_displacement"]) > count + 10, 10)
+        assert sim.stepper.status == "running"
+
+
+@pytest.mark.parametrize("factor", [1.0, 2.0])
+def test_pacing_tracks_wall_clock(factor):
+    with ros_context() as (ctx, ex):
+        sim = make_sim(ctx, real_time_factor=factor)
+        probe = Probe(ctx, {"tip_displacement": Vector3Stamped})
+        for n in (sim, probe):
+            ex.add_node(n)
+        assert spin_until(ex, lambda: probe.msgs["tip_displacement"], 10)
+        start_wall, first = probe.msgs["tip_displacement"][0]
+        start_sim = from_msg(first.header.stamp)
+        spin_for(ex, 3.0)
+        wall, last = probe.msgs["tip_displacement"][-1]
+        sim_elapsed = from_msg(last.header.stamp) - start_sim
+        # a shared machine: 10 % of the elapsed time plus a few ticks
+        assert sim_elapsed == pytest.approx(factor * (wall - start_wall), rel=0.1, abs=0.1)
+        assert sim.overruns == 0 or sim._achieved > 0

@@ -1,0 +1,142 @@
+"""Tension laws of the paper's sec. 4.1: constant, harmonic (4.1.3) and feedback (4.1.2).
+
+Each law maps (time [s], transverse tip displacement v(L) [m], its rate [m/s]) to an end
+tension [N]. The controller node is a thin ROS layer over these; :func:`run_closed_loop` runs
+the same loop offline against the model.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import Protocol
+
+import numpy as np
+
+MODES = ("constant", "harmonic", "feedback")
+
+
+class TensionLaw(Protocol):
+    """Anything with ``tension(t, v, v_dot) -> float`` [N]."""
+
+    def tension(self, t: float, v: float, v_dot: float) -> float: ...
+
+
+@dataclass
+class ConstantTension:
+    """T(t) = T0 [N]."""
+
+    t0: float
+
+    def tension(self, t: float, v: float = 0.0, v_dot: float = 0.0) -> float:
+        return self.t0
+
+
+@dataclass
+class HarmonicTension:
+    """T(t) = T0 - S cos(omega t), the paper's parametric excitation (sec. 4.1.3).
+
+    Attributes
+    ----------
+    t0 : float
+        Mean tension T0 [N].
+    amplitude : float
+        S [N].
+    omega : float
+        Excitation frequency [rad/s].
+    """
+
+    t0: float
+    amplitude: float
+    omega: float
+
+    def tension(self, t: float, v: float = 0.0, v_dot: float = 0.0) -> float:
+        return self.t0 - self.amplitude * math.cos(self.omega * t)
+
+
+@dataclass
+class FeedbackTension:
+    """Raise or lower the tension from the magnitude and slope of v(L) (sec. 4.1.2).
+
+    At each update (at most one per ``period``), while the tip is beyond ``threshold`` and
+    moving away from the vertical (v v_dot > 0) the tension rises by ``fraction`` T0;
+    otherwise it falls back by the same step. It stays between T0 (the pretension) and
+    (1 + ``max_raise``) T0, and always within [t_min, t_max].
+
+    Attributes
+    ----------
+    t0 : float
+        Pretension T0 [N].
+    fraction : float
+        Step as a fraction of T0 (the paper: 5 %) [-].
+    threshold : float
+        |v(L)| below which no extra tension is asked [m].
+    t_min, t_max : float
+        Limits of the command [N].
+    period : float
+        Shortest time between two changes [s].
+    max_raise : float
+        Largest tension above T0, as a fraction of T0 [-].
+    """
+
+    t0: float
+    fraction: float = 0.05
+    threshold: float = 0.0
+    t_min: float = 0.0
+    t_max: float = math.inf
+    period: float = 1.0
+    max_raise: float = 0.5
+    current: float = field(default=math.nan)
+    _last_update: float = field(default=-math.inf, repr=False)
+
+    def __post_init__(self) -> None:
+        if not 0.0 < self.fraction < 1.0:
+            raise ValueError(f"fraction = {self.fraction!r} must be in (0, 1)")
+        if math.isnan(self.current):
+            self.current = self.t0
+
+    def tension(self, t: float, v: float, v_dot: float) -> float:
+        if t - self._last_update < self.period - 1e-9:
+            return self.current
+        self._last_update = t
+        step = self.fraction * self.t0
+        if abs(v) > self.threshold and v * v_dot > 0.0:
+            self.current += step
+        else:
+            self.current = max(self.current - step, self.t0)
+        self.current = min(self.current, self.t0 * (1.0 + self.max_raise))
+        self.current = min(max(self.current, self.t_min), self.t_max)
+        return self.current
+
+
+def make_law(mode: str, *, t0: float, amplitude: float = 0.0, omega: float = 0.0,
+             fraction: float = 0.05, threshold: float = 0.0, t_min: float = 0.0,
+             t_max: float = math.inf, period: float = 1.0, max_raise: float = 0.5) -> TensionLaw:
+    """Build a law by name (``constant``, ``harmonic``, ``feedback``)."""
+    if mode == "constant":
+        return ConstantTension(t0)
+    if mode == "harmonic":
+        return HarmonicTension(t0, amplitude, omega)
+    if mode == "feedback":
+        return FeedbackTension(t0, fraction, threshold, t_min, t_max, period, max_raise)
+    raise ValueError(f"mode = {mode!r}; allowed: {', '.join(MODES)}")
+
+
+def run_closed_loop(stepper, law: TensionLaw, duration: float, control_period: float) -> np.ndarray:
+    """Run ``stepper`` for ``duration`` [s], asking ``law`` for the tension every ``control_period`` [s].
+
+    The tension is held between updates (as a controller node publishing at 1/period does);
+    v_dot is the tip velocity of the model. Returns the records of :meth:`Stepper.advance`.
+    """
+    dt = stepper.params.time_step
+    per = max(1, int(round(control_period / dt)))
+    total = int(round(duration / dt))
+    rows = []
+    done = 0
+    while done < total:
+        n = min(per, total - done)
+        tip = stepper.tip
+        rows.append(stepper.advance(law.tension(stepper.time, tip.transverse,
+                                                tip.transverse_velocity), steps=n))
+        done += n
+    return np.concatenate(rows)

@@ -1,0 +1,1 @@
+"""rclpy nodes: thin layers over :mod:`tlp_tether_sim.model` and :mod:`tlp_tether_sim.control`."""

@@ -1,0 +1,145 @@
+"""``controller`` node: publishes ``tension_command`` from a constant, harmonic or feedback law.
+
+In ``feedback`` mode it subscribes ``tip_displacement`` and differentiates v(L) between
+messages. It runs on the node clock, so with ``use_sim_time`` it follows the simulator's /clock.
+"""
+
+from __future__ import annotations
+
+import math
+import sys
+from typing import Any
+
+import rclpy
+from geometry_msgs.msg import Vector3Stamped
+from rcl_interfaces.msg import FloatingPointRange, ParameterDescriptor, SetParametersResult
+from rclpy.executors import ExternalShutdownException
+from rclpy.node import Node
+from rclpy.parameter import Parameter
+from rclpy.qos import QoSProfile
+from rclpy.qos_overriding_options import QoSOverridingOptions
+from std_msgs.msg import Float64
+
+from ..control import FeedbackTension, make_law
+from ..control.laws import MODES
+from ..model import ParameterError
+from ..model.presets import PRESETS, load_preset
+from .ros_parameters import declare_specs
+from .ros_time import from_msg
+
+
+def _range(low: float, high: float) -> list[FloatingPointRange]:
+    return [FloatingPointRange(from_value=low, to_value=high, step=0.0)]
+
+
+class Controller(Node):
+    """Tension controller node (see the module docstring)."""
+
+    def __init__(self, **kwargs: Any) -> None:
+        super().__init__("controller", **kwargs)
+        preset = self.declare_parameter("preset", "tether", ParameterDescriptor(
+            description=f"Preset whose tension and limits are the defaults: {', '.join(PRESETS)}",
+            read_only=True)).value
+        declare_specs(self, ("tension", "tension_min", "tension_max"), load_preset(preset).to_dict())
+        spec = (
+            ("mode", "constant", f"Tension law: {', '.join(MODES)}", None),
+            ("amplitude", 0.0, "Harmonic amplitude S in T0 - S cos(omega t) [N]", _range(0.0, 1e12)),
+            ("frequency", 6.0, "Harmonic frequency omega [rad/s]", _range(0.0, 1e4)),
+            ("step_fraction", 0.05, "Feedback step as a fraction of T0 [-]", _range(1e-6, 0.999)),
+            ("threshold", 0.0, "Feedback dead band on |v(L)| [m]", _range(0.0, 1e6)),
+            ("feedback_period", 1.0, "Feedback: shortest time between tension changes [s]",
+             _range(0.0, 1e6)),
+            ("max_raise", 0.5, "Feedback: largest tension above T0, as a fraction of T0 [-]",
+             _range(0.0, 100.0)),
+        )
+        for name, default, text, rng in spec:
+            d = ParameterDescriptor(description=text)
+            if rng:
+                d.floating_point_range = rng
+            if name == "mode":
+                d.additional_constraints = "one of: " + ", ".join(MODES)
+            self.declare_parameter(name, default, d)
+        self.declare_parameter("rate", 20.0, ParameterDescriptor(
+            description="Command rate on the node clock [Hz]", read_only=True,
+            floating_point_range=_range(1e-3, 1e4)))
+        if self.get_parameter("mode").value not in MODES:
+            raise ParameterError(f"parameter 'mode' = {self.get_parameter('mode').value!r}: "
+                                 f"allowed one of {', '.join(MODES)}")
+
+        self.law = self._build_law()
+        self._t0: float | None = None
+        self._v = 0.0
+        self._v_dot = 0.0
+        self._last: tuple[float, float] | None = None
+        qos = QoSProfile(depth=10)
+        over = QoSOverridingOptions.with_default_policies()
+        self.pub = self.create_publisher(Float64, "tension_command", qos, qos_overriding_options=over)
+        self.create_subscription(Vector3Stamped, "tip_displacement", self._on_tip, qos,
+                                 qos_overriding_options=over)
+        self.add_on_set_parameters_callback(self._validate)
+        self.add_post_set_parameters_callback(lambda params: setattr(self, "law", self._build_law()))
+        self.create_timer(1.0 / self.get_parameter("rate").value, self._tick)
+        self.get_logger().info(f"mode '{self.get_parameter('mode').value}', "
+                               f"T0 = {self.get_parameter('tension').value:.6g} N")
+
+    def _value(self, name: str) -> Any:
+        return self.get_parameter(name).value
+
+    def _build_law(self):
+        old = getattr(self, "law", None)
+        law = make_law(self._value("mode"), t0=self._value("tension"),
+                       amplitude=self._value("amplitude"), omega=self._value("frequency"),
+                       fraction=self._value("step_fraction"), threshold=self._value("threshold"),
+                       t_min=self._value("tension_min"), t_max=self._value("tension_max"),
+                       period=self._value("feedback_period"), max_raise=self._value("max_raise"))
+        if isinstance(law, FeedbackTension) and isinstance(old, FeedbackTension):
+            law.current = min(max(old.current, law.t0), law.t_max)  # no jump on a live change
+        return law
+
+    def _validate(self, params: list[Parameter]) -> SetParametersResult:
+        for p in params:
+            if p.name == "mode" and p.value not in MODES:
+                return SetParametersResult(successful=False,
+                                           reason=f"mode {p.value!r}: allowed {', '.join(MODES)}")
+            if p.name == "tension" and not math.isfinite(p.value):
+                return SetParametersResult(successful=False, reason="tension must be finite [N]")
+        return SetParametersResult(successful=True)
+
+    def _on_tip(self, msg: Vector3Stamped) -> None:
+        t, v = from_msg(msg.header.stamp), msg.vector.x
+        if self._last is not None and t > self._last[0]:
+            self._v_dot = (v - self._last[1]) / (t - self._last[0])
+        self._last = (t, v)
+        self._v = v
+
+    def _tick(self) -> None:
+        now = self.get_clock().now().nanoseconds * 1e-9
+        if self._t0 is None:
+            self._t0 = now
+        value = self.law.tension(now - self._t0, self._v, self._v_dot)
+        value = min(max(value, self._value("tension_min")), self._value("tension_max"))
+        self.pub.publish(Float64(data=float(value)))
+
+
+def main(args: list[str] | None = None) -> int:
+    """Entry point of ``ros2 run tlp_tether_sim controller``."""
+    rclpy.init(args=args)
+    node = None
+    code = 0
+    try:
+        node = Controller()
+        rclpy.spin(node)
+    except (KeyboardInterrupt, ExternalShutdownException):
+        pass
+    except (ParameterError, FileNotFoundError, ValueError) as err:
+        print(f"controller: {err}", file=sys.stderr)
+        code = 1
+    finally:
+        if node is not None:
+            node.destroy_node()
+        rclpy.try_shutdown()
+    return code
+
+
+if __name__ == "__main__":
+    sys.exit(main())
