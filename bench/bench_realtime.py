@@ -1,0 +1,170 @@
+"""Real-time factors of tlp_tether_sim against MoorDyn (explicit RK4 at CFL 0.2), same run.
+
+    python bench/bench_realtime.py [--duration 2000] [--baseline-scale 1.0]
+
+For the 260 m tether with Hs = 15 m random waves at N = 14, 50, 100 segments, and the 1.27 m lab
+beam at N = 14: simulated seconds per wall second (RTF) of this package's implicit
+generalized-alpha stepper, and of MoorDyn-C (``pip install moordyn``, a bench-only dependency)
+on the same line (same length, mass, EA, EI, diameters, Cd, Ca, tip mass and net end tension),
+explicit RK4 with the time step set by CFL = 0.2, once in calm water (its core cost, the
+fairest baseline) and once in the same sea passed in as external wave kinematics every 0.02 s
+(which adds Python work per coupling step). MoorDyn runs a shorter stretch (its RTF does not depend on duration).
+Targets on the 2-core reference machine: >= 2000x at N = 14, >= 300x at N = 100, >= 20x for the
+lab beam. Not a test: timing on a shared machine is noisy; read the ratios of one run.
+"""
+
+from __future__ import annotations
+
+import argparse
+import contextlib
+import math
+import os
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+
+from tlp_tether_sim.model import Stepper, load_preset
+from tlp_tether_sim.model.parameters import TetherParameters
+
+COUPLING_DT = 0.02  # s, how often MoorDyn gets new wave kinematics (= our tether time step)
+
+
+def ours(p: TetherParameters, duration: float) -> tuple[float, float, float]:
+    """(RTF, max |v(L)| [m], max total stress [Pa]) of this package for ``duration`` seconds."""
+    Stepper(p.replace(nodes=p.nodes)).advance(p.tension, steps=5)  # compile / load the cache
+    s = Stepper(p)
+    steps = int(round(duration / p.time_step))
+    t0 = time.perf_counter()
+    rec = s.advance(p.tension, steps=steps)
+    wall = time.perf_counter() - t0
+    return duration / wall, float(np.abs(rec[:, 2]).max()), float(rec[:, 5].max())
+
+
+def moordyn_input(p: TetherParameters, folder: Path, waves: bool = True) -> Path:
+    """A MoorDyn v2 input file for the tether of ``p``: fixed anchor, free top point whose
+    buoyancy minus weight equals the end tension (a vertical dead load, as in the model)."""
+    depth = p.water_depth
+    z_anchor = -depth + p.anchor_height
+    top_volume = (p.tension + p.tip_mass * p.gravity) / (p.fluid_density * p.gravity)
+    stretch = p.tension * p.length / p.axial_stiffness
+    text = f"""--------------------- MoorDyn Input File ------------------------------------
+tlp_tether_sim benchmark baseline
+---------------------- LINE TYPES ----------------------------------------------
+TypeName Diam Mass/m EA BA/-zeta EI Cd Ca CdAx CaAx
+(name) (m) (kg/m) (N) (N-s/-) (N-m^2) (-) (-) (-) (-)
+tendon {p.buoyancy_diameter} {p.mass_per_length} {p.axial_stiffness} 0.0 {p.bending_stiffness} {p.drag_coefficient} {p.added_mass_coefficient} 0.0 0.0
+---------------------- POINTS --------------------------------------------------
+ID Attachment X Y Z Mass Volume CdA Ca
+(#) (word) (m) (m) (m) (kg) (m^3) (m^2) (-)
+1 Fixed 0 0 {z_anchor} 0 0 0 0
+2 Free 0 0 {z_anchor + p.length + stretch} {p.tip_mass} {top_volume} 0 0
+---------------------- LINES ---------------------------------------------------
+ID LineType AttachA AttachB UnstrLen NumSegs LineOutputs
+(#) (name) (ID) (ID) (m) (-) (-)
+1 tendon 1 2 {p.length} {p.nodes} -
+---------------------- OPTIONS -------------------------------------------------
+0 writeLog
+0.2 CFL
+RK4 tScheme
+{p.gravity} g
+{p.fluid_density} rho
+{depth} WtrDpth
+{1 if waves else 0} WaveKin
+0.5 dtIC
+20 TmaxIC
+1 disableOutput
+1 disableOutTime
+---------------------- OUTPUTS -------------------------------------------------
+---------------------------------------------------------------------------------
+"""
+    path = folder / "tendon.txt"
+    path.write_text(text)
+    return path
+
+
+@contextlib.contextmanager
+def _quiet():
+    """Silence what MoorDyn's C++ core prints on the process's stdout/stderr."""
+    sys.stdout.flush()
+    saved = os.dup(1), os.dup(2)
+    with open(os.devnull, "w") as null:
+        os.dup2(null.fileno(), 1)
+        os.dup2(null.fileno(), 2)
+        try:
+            yield
+        finally:
+            os.dup2(saved[0], 1)
+            os.dup2(saved[1], 2)
+            os.close(saved[0])
+            os.close(saved[1])
+
+
+def moordyn_rtf(p: TetherParameters, duration: float, waves: bool) -> float:
+    """RTF of MoorDyn on the same tether, in calm water or in the same sea (``waves``)."""
+    import moordyn
+
+    with tempfile.TemporaryDirectory() as tmp:
+        system = moordyn.Create(str(moordyn_input(p, Path(tmp), waves)))
+        moordyn.SetVerbosity(system, moordyn.LEVEL_ERR)
+        moordyn.Init(system, [], [])
+        sea = Stepper(p).waves
+        if waves:
+            moordyn.ExternalWaveKinInit(system)
+            coords = np.array(moordyn.ExternalWaveKinGetCoordinates(system), dtype=float).reshape(-1, 3)
+            z_bed = coords[:, 2] + p.water_depth  # height above the sea bed
+        steps = int(round(duration / COUPLING_DT))
+        t0 = time.perf_counter()
+        for k in range(steps):
+            t = k * COUPLING_DT
+            if waves:
+                wy, wx, dwy, dwx = sea.kinematics(t, z_bed)
+                u = np.zeros_like(coords)
+                a = np.zeros_like(coords)
+                u[:, 0], u[:, 2], a[:, 0], a[:, 2] = wy, wx, dwy, dwx
+                moordyn.ExternalWaveKinSet(system, u.tolist(), a.tolist(), t)
+            moordyn.Step(system, [], [], t, COUPLING_DT)
+        wall = time.perf_counter() - t0
+        moordyn.Close(system)
+    return duration / wall
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__,
+                                     formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--duration", type=float, default=2000.0, help="simulated seconds [s]")
+    parser.add_argument("--baseline-scale", type=float, default=1.0,
+                        help="scale MoorDyn's (shorter) durations")
+    args = parser.parse_args()
+    cases = [("tether", 14, 200.0, 2000.0), ("tether", 50, 40.0, 300.0), ("tether", 100, 20.0, 300.0),
+             ("lab_beam", 14, 2.0, 20.0)]
+    print(f"{'case':<15}{'ours':>8}{'MoorDyn':>10}{'MoorDyn':>10}{'speed-up':>10}{'target':>8}"
+          f"   ours: max|v(L)| [m], max total stress [MPa]")
+    print(f"{'':<15}{'':>8}{'calm':>10}{'waves':>10}{'vs calm':>10}")
+    for name, n, md_duration, target in cases:
+        p = load_preset(name, nodes=n)
+        duration = args.duration if name == "tether" else min(args.duration, 200.0)
+        rtf, vmax, smax = ours(p, duration)
+        cols = []
+        for waves in (False, True):
+            try:
+                with _quiet():
+                    cols.append(moordyn_rtf(p, md_duration * args.baseline_scale, waves))
+            except ImportError:
+                cols.append(None)
+            except RuntimeError:  # MoorDyn reports NaN (e.g. the untensioned lab beam)
+                cols.append(math.nan)
+        text = "".join(f"{'-':>10}" if c is None else f"{c:10.1f}" for c in cols)
+        ratio = f"{rtf / cols[0]:9.1f}x" if cols[0] and math.isfinite(cols[0]) else f"{'-':>10}"
+        ok = "ok" if rtf >= target else "MISSED"
+        print(f"{name + ' N=' + str(n):<15}{rtf:8.0f}{text}{ratio}{target:7.0f}x {ok:>6} "
+              f"{vmax:.3f}, {smax / 1e6:.1f}", flush=True)
+    print("RTF = simulated time / wall time; both codes in this process, one after the other.")
+    print(f"(ours over {args.duration:g} s of the tether, {min(args.duration, 200.0):g} s of the lab beam;"
+          " MoorDyn over 200/40/20/2 s x --baseline-scale; nan = MoorDyn stopped on NaN)")
+
+
+if __name__ == "__main__":
+    main()

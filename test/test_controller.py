@@ -1,0 +1,140 @@
+"""Tension laws and the controller node; the closed loop against the model and over ROS."""
+
+import math
+
+import numpy as np
+import pytest
+from geometry_msgs.msg import Vector3Stamped
+from rclpy.parameter import Parameter
+from std_msgs.msg import Float64
+
+from tlp_tether_sim.control import (ConstantTension, FeedbackTension, HarmonicTension,
+                                    run_closed_loop)
+from tlp_tether_sim.model import TONNE_FORCE, Stepper, load_preset
+from tlp_tether_sim.nodes.controller import Controller
+from tlp_tether_sim.nodes.ros_time import to_msg
+from tlp_tether_sim.nodes.simulator import Simulator
+
+from ros_helpers import Probe, ros_context, spin_for, spin_until
+
+T0 = 1252.5 * TONNE_FORCE  # the paper's sec. 4.1.2
+
+
+def test_harmonic_law():
+    law = HarmonicTension(t0=1e7, amplitude=2e6, omega=6.0)
+    t = np.linspace(0, 3, 301)
+    got = np.array([law.tension(x) for x in t])
+    assert np.allclose(got, 1e7 - 2e6 * np.cos(6.0 * t), rtol=1e-15)
+
+
+def test_feedback_law_steps_up_and_back_down():
+    law = FeedbackTension(t0=1e7, fraction=0.05, period=1.0, max_raise=0.2)
+    assert law.tension(0.0, 0.5, 0.1) == pytest.approx(1.05e7)    # moving away: +5 % T0
+    assert law.tension(0.5, 0.6, 0.1) == pytest.approx(1.05e7)    # within the period: held
+    for k in range(1, 10):
+        law.tension(float(k), 0.6, 0.1)
+    assert law.current == pytest.approx(1.2e7)                     # capped at (1 + max_raise) T0
+    assert law.tension(10.0, 0.6, -0.1) == pytest.approx(1.15e7)  # coming back: -5 % T0
+    for k in range(11, 20):
+        law.tension(float(k), -0.1, 0.1)
+    assert law.current == pytest.approx(1e7)                       # never below T0
+
+
+def _max_tip(law, p, duration=600.0):
+    rec = run_closed_loop(Stepper(p), law, duration, control_period=1.0)
+    return np.abs(rec[:, 2]).max(), np.abs(rec[:, 1]).max()
+
+
+def test_feedback_keeps_the_tip_within_a_bound_that_constant_tension_exceeds_model():
+    p = load_preset("tether", tension=T0, wave_seed=3)
+    v_const, u_const = _max_tip(ConstantTension(T0), p)
+    v_fb, u_fb = _max_tip(FeedbackTension(T0, 0.05, t_max=p.tension_max), p)
+    bound = 0.85 * v_const
+    assert v_fb < bound < v_const
+    assert u_fb > u_const  # the paper's trade-off: more axial motion
+
+
+def _controller(ctx, **params):
+    overrides = [Parameter(k, value=v) for k, v in params.items()]
+    return Controller(context=ctx, parameter_overrides=overrides)
+
+
+def test_constant_mode_publishes_t0():
+    with ros_context() as (ctx, ex):
+        c = _controller(ctx, mode="constant", tension=T0)
+        probe = Probe(ctx, {"tension_command": Float64})
+        for n in (c, probe):
+            ex.add_node(n)
+        assert spin_until(ex, lambda: len(probe.msgs["tension_command"]) >= 5, 10)
+        assert all(m.data == T0 for _, m in probe.msgs["tension_command"])
+
+
+def test_harmonic_mode_publishes_t0_minus_s_cos_wt():
+    with ros_context() as (ctx, ex):
+        c = _controller(ctx, mode="harmonic", tension=T0, amplitude=0.1 * T0, frequency=6.0,
+                        rate=100.0)
+        probe = Probe(ctx, {"tension_command": Float64})
+        for n in (c, probe):
+            ex.add_node(n)
+        assert spin_until(ex, lambda: len(probe.msgs["tension_command"]) >= 150, 20)
+        wall = np.array([w for w, _ in probe.msgs["tension_command"]])
+        values = np.array([m.data for _, m in probe.msgs["tension_command"]])
+        assert values.max() == pytest.approx(1.1 * T0, rel=5e-3)
+        assert values.min() == pytest.approx(0.9 * T0, rel=5e-3)
+        assert values[0] == pytest.approx(0.9 * T0, rel=1e-9)          # cos(0) = 1 at start
+        # the law's frequency: fit of T0 - S cos(w t + phi) by zero crossings of the wall record
+        centred = values - T0
+        crossings = np.sum(np.diff(np.sign(centred)) != 0)
+        expected = 2 * 6.0 / (2 * math.pi) * (wall[-1] - wall[0])
+        assert crossings == pytest.approx(expected, abs=2)
+
+
+def test_feedback_mode_reacts_to_tip_displacement():
+    with ros_context() as (ctx, ex):
+        c = _controller(ctx, mode="feedback", tension=T0, feedback_period=0.0, rate=20.0)
+        probe = Probe(ctx, {"tension_command": Float64})
+        pub = probe.create_publisher(Vector3Stamped, "tip_displacement", 10)
+        for n in (c, probe):
+            ex.add_node(n)
+
+        def send(t, v):
+            m = Vector3Stamped()
+            m.header.stamp = to_msg(t)
+            m.vector.x = v
+            pub.publish(m)
+
+        send(0.0, 0.1)
+        send(0.1, 0.2)  # growing away from the vertical
+        assert spin_until(ex, lambda: probe.msgs["tension_command"]
+                          and probe.last("tension_command").data > 1.2 * T0, 10)
+        send(0.2, 0.1)  # coming back
+        assert spin_until(ex, lambda: probe.last("tension_command").data == T0, 10)
+        # a bad live value is refused, the old stays
+        assert not c.set_parameters([Parameter("mode", value="bogus")])[0].successful
+        assert c.get_parameter("mode").value == "feedback"
+
+
+def test_closed_loop_over_ros_on_sim_time():
+    """Feedback beats constant tension over ROS too: simulator on /clock, controller on sim time."""
+    duration = 240.0
+    results = {}
+    for mode in ("constant", "feedback"):
+        with ros_context() as (ctx, ex):
+            sim = Simulator(context=ctx, parameter_overrides=[
+                Parameter("real_time_factor", value=40.0), Parameter("publish_clock", value=True),
+                Parameter("tension", value=T0), Parameter("wave_seed", value=3)])
+            ctl = _controller(ctx, mode=mode, tension=T0, use_sim_time=True)
+            for n in (sim, ctl):
+                ex.add_node(n)
+            peak = [0.0]
+            probe = Probe(ctx, {})
+            probe.create_subscription(Vector3Stamped, "tip_displacement",
+                                      lambda m: peak.__setitem__(0, max(peak[0], abs(m.vector.x))), 100)
+            ex.add_node(probe)
+            assert spin_until(ex, lambda: sim.stepper.time >= duration, duration / 40.0 * 4 + 30)
+            results[mode] = (peak[0], sim.stepper.tension)
+    offline_const, _ = _max_tip(ConstantTension(T0), load_preset("tether", tension=T0, wave_seed=3),
+                                duration)
+    # constant tension over ROS is the model's own run
+    assert results["constant"][0] == pytest.approx(offline_const, rel=0.02)
+    assert results["feedback"][0] < 0.9 * results["constant"][0]
