@@ -104,7 +104,7 @@ def test_bad_commands_are_refused_and_the_simulation_goes_on(bad):
 
 def test_pause_and_reset_services():
     with ros_context() as (ctx, ex):
-        sim = make_sim(ctx, real_time_factor=0.0)
+        sim = make_sim(ctx, real_time_factor=20.0)  # paced: every message arrives
         probe = Probe(ctx, TOPICS)
         for n in (sim, probe):
             ex.add_node(n)
