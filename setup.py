@@ -14,7 +14,8 @@ setup(
         (f"share/{PACKAGE}/config", glob("config/*.yaml")),
         (f"share/{PACKAGE}/launch", glob("launch/*.launch.py")),
     ],
-    install_requires=["setuptools", "numpy", "scipy", "numba", "PyYAML", "tqdm"],
+    install_requires=["setuptools", "numpy", "scipy", "numba", "PyYAML", "tqdm", "matplotlib",
+                      "rosbags", "rainflow"],
     zip_safe=True,
     maintainer="tlp_tether_sim maintainers",
     maintainer_email="maintainers@tlp-tether-sim.org",
@@ -25,6 +26,7 @@ setup(
             f"simulator = {PACKAGE}.nodes.simulator:main",
             f"controller = {PACKAGE}.nodes.controller:main",
             f"monitor = {PACKAGE}.nodes.monitor:main",
+            f"recorder = {PACKAGE}.nodes.recorder:main",
         ],
     },
 )

@@ -164,6 +164,92 @@ def cmd_simulate(args: argparse.Namespace) -> int:
     return code
 
 
+def cmd_plot(args: argparse.Namespace) -> int:
+    from .analysis.plots import plot_run
+    from .analysis.records import read_run
+    from .analysis.statistics import format_summary, summarize
+
+    rec = read_run(args.run)
+    out = args.out or Path(args.run).with_suffix("")
+    if out == Path(args.run):
+        out = Path(str(args.run) + "_plots")
+    paths = plot_run(rec, out, title=Path(args.run).name)
+    summary = summarize(rec, thickness=args.thickness)
+    print(format_summary(summary))
+    (Path(out) / "summary.json").write_text(json.dumps(_json_safe(summary), indent=2) + "\n")
+    print("figures: " + ", ".join(str(p) for p in paths))
+    return 0
+
+
+def _add_parallel_options(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--seeds", type=int, default=3, help="random seas per case (default 3)")
+    p.add_argument("--duration", type=float, help="simulated seconds per run [s]")
+    p.add_argument("--out", type=Path, default=Path("out"), help="output folder")
+    p.add_argument("--workers", type=int, help="local processes (default: all cores)")
+    p.add_argument("--dask", metavar="ADDRESS", help="run on a Dask scheduler (tcp://host:8786)")
+
+
+def cmd_study(args: argparse.Namespace) -> int:
+    from .studies import STUDIES, run_study
+
+    names = list(STUDIES) if args.name == "all" else [args.name]
+    for name in names:
+        res = run_study(name, seeds=args.seeds, out=args.out, duration=args.duration,
+                        workers=args.workers, dask_address=args.dask,
+                        progress=sys.stderr.isatty())
+        print(f"{name}: {res['folder']}/summary.md")
+        for text, ok, evidence in res["trends"]:
+            print(f"  [{'yes' if ok else 'no '}] {text}: {evidence}")
+    return 0
+
+
+def cmd_sweep(args: argparse.Namespace) -> int:
+    from .sweep import aggregate, make_task, parse_values, run_tasks
+
+    spec: dict[str, Any] = {}
+    if args.file:
+        spec = yaml.safe_load(args.file.read_text()) or {}
+    preset = spec.get("preset", args.preset)
+    name = spec.get("param", args.param)
+    values = spec.get("values") or (parse_values(args.values) if args.values else None)
+    if not name or not values:
+        raise ParameterError("sweep needs a parameter and values (--param NAME --values LIST, "
+                             "or a YAML file with 'param' and 'values')")
+    fixed = dict(spec.get("set", {}))
+    fixed.update(parse_sets(args.set or []))
+    seeds = int(spec.get("seeds", args.seeds))
+    duration = float(spec.get("duration", args.duration or 600.0))
+    for v in values:  # refuse bad values before starting anything
+        load_preset_checked(preset, {**fixed, name: v})
+    labels = [f"{name}={v:g}" if isinstance(v, float) else f"{name}={v}" for v in values]
+    tasks = [make_task(preset=preset, duration=duration, seed=seed, changes={**fixed, name: v},
+                       label=lab) for v, lab in zip(values, labels) for seed in range(1, seeds + 1)]
+    results = run_tasks(tasks, workers=args.workers, dask_address=args.dask,
+                        progress=sys.stderr.isatty())
+    agg = aggregate(results, labels)
+    args.out.mkdir(parents=True, exist_ok=True)
+    from .studies import write_results_csv
+
+    write_results_csv(args.out / "sweep_results.csv", results)
+    print(f"{'case':<34}{'max|v(L)| [m]':>16}{'max|u(L)| [m]':>16}{'max stress [MPa]':>18}")
+    for lab in labels:
+        a = agg[lab]
+        print(f"{lab:<34}{a['max_abs_transverse_displacement']['mean']:10.4g} +-"
+              f"{a['max_abs_transverse_displacement']['std']:<6.2g}"
+              f"{a['max_abs_axial_displacement']['mean']:8.4g} +-{a['max_abs_axial_displacement']['std']:<6.2g}"
+              f"{a['max_total_stress']['mean'] / 1e6:10.4g} +-{a['max_total_stress']['std'] / 1e6:<6.2g}")
+    (args.out / "sweep_summary.json").write_text(json.dumps(_json_safe(agg), indent=2) + "\n")
+    print(f"wrote {args.out / 'sweep_results.csv'} and {args.out / 'sweep_summary.json'}")
+    return 0
+
+
+def load_preset_checked(preset: str, changes: dict[str, Any]) -> TetherParameters:
+    """The preset with ``changes``, validated (raises ParameterError with the reason)."""
+    from .model import load_preset
+
+    return load_preset(preset, **changes)
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="python -m tlp_tether_sim", description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -185,6 +271,29 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--out", type=Path, required=True, help="CSV file to write")
     p.add_argument("--every", type=int, default=1, help="write every K-th step")
     p.set_defaults(func=cmd_simulate)
+
+    p = sub.add_parser("plot", help="figures and statistics of a CSV or a rosbag2 bag")
+    p.add_argument("run", help="CSV from 'simulate', or a bag folder/file from 'recorder'")
+    p.add_argument("--out", type=Path, help="folder for the PNG files (default: beside the run)")
+    p.add_argument("--thickness", type=float, default=0.03,
+                   help="wall thickness for the S-N thickness correction [m]")
+    p.set_defaults(func=cmd_plot)
+
+    from .studies import STUDIES
+
+    p = sub.add_parser("study", help="one of the paper's studies: " + ", ".join(STUDIES) + ", all")
+    p.add_argument("name", choices=list(STUDIES) + ["all"])
+    _add_parallel_options(p)
+    p.set_defaults(func=cmd_study)
+
+    p = sub.add_parser("sweep", help="any parameter over a list or range, seeds averaged")
+    p.add_argument("--preset", default="tether")
+    p.add_argument("--param", help="parameter name (as in the YAML files)")
+    p.add_argument("--values", help="'a,b,c' or 'start:stop:count'")
+    p.add_argument("--file", type=Path, help="YAML: preset, param, values, seeds, duration, set")
+    p.add_argument("--set", action="append", metavar="NAME=VALUE", help="fixed overrides")
+    _add_parallel_options(p)
+    p.set_defaults(func=cmd_sweep)
     return parser
 
 

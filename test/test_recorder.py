@@ -1,0 +1,93 @@
+"""Recorder round trip: publish known messages, stop with SIGINT, read the bag with rosbags."""
+
+import signal
+import subprocess
+import sys
+
+import pytest
+from geometry_msgs.msg import Vector3Stamped
+from rosbags.rosbag2 import Reader
+from rosbags.typesys import Stores, get_typestore
+from std_msgs.msg import Float64
+
+from ros_helpers import ros_context, spin_for, spin_until
+
+
+def _start(ns, bag, *extra):
+    return subprocess.Popen([sys.executable, "-m", "tlp_tether_sim.nodes.recorder", "--ros-args",
+                             "-r", f"__ns:={ns}", "-p", f"output:={bag}", *extra],
+                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+
+
+def _stop(proc, sig=signal.SIGINT):
+    proc.send_signal(sig)
+    out, _ = proc.communicate(timeout=30)
+    return out
+
+
+@pytest.mark.parametrize("storage,sig", [("mcap", signal.SIGINT), ("sqlite3", signal.SIGTERM)])
+def test_every_message_is_in_the_bag_after_a_signal(tmp_path, storage, sig):
+    bag = tmp_path / "run"
+    ns = f"/rec_{storage}"
+    proc = _start(ns, bag, "-p", f"storage:={storage}")
+    n_tension, n_tip = 300, 120
+    try:
+        with ros_context() as (ctx, ex):
+            node = rclpy_node(ctx)
+            ex.add_node(node)
+            pub_t = node.create_publisher(Float64, f"{ns}/tension", 1000)
+            pub_v = node.create_publisher(Vector3Stamped, f"{ns}/tip_displacement", 1000)
+            assert spin_until(ex, lambda: pub_t.get_subscription_count() > 0
+                              and pub_v.get_subscription_count() > 0, 60)
+            spin_for(ex, 0.5)  # let discovery settle both ways
+            for i in range(n_tension):
+                pub_t.publish(Float64(data=1.0e7 + i))
+                if i < n_tip:
+                    m = Vector3Stamped()
+                    m.header.stamp.sec = i
+                    m.header.frame_id = "tether_anchor"
+                    m.vector.x, m.vector.z = 0.01 * i, -0.001 * i
+                    pub_v.publish(m)
+                if i % 50 == 0:
+                    spin_for(ex, 0.01)
+            spin_for(ex, 1.5)
+    finally:
+        out = _stop(proc, sig)
+    assert proc.returncode == 0, out
+    store = get_typestore(Stores.ROS2_JAZZY)
+    got = {"tension": [], "tip": []}
+    with Reader(bag) as reader:
+        assert list(bag.glob("*.mcap" if storage == "mcap" else "*.db3"))
+        for conn, _, data in reader.messages():
+            msg = store.deserialize_cdr(data, conn.msgtype)
+            if conn.topic == f"{ns}/tension":
+                got["tension"].append(msg.data)
+            elif conn.topic == f"{ns}/tip_displacement":
+                got["tip"].append((msg.header.stamp.sec, msg.vector.x, msg.vector.z))
+    assert got["tension"] == [1.0e7 + i for i in range(n_tension)]
+    assert got["tip"] == [(i, 0.01 * i, -0.001 * i) for i in range(n_tip)]
+    assert f"{n_tension + n_tip} messages" in out
+
+
+def test_refuses_to_overwrite_unless_told(tmp_path):
+    bag = tmp_path / "exists"
+    bag.mkdir()
+    (bag / "keep.txt").write_text("precious")
+    proc = _start("/rec_ow", bag)
+    out, _ = proc.communicate(timeout=60)
+    assert proc.returncode == 1 and "exists" in out
+    assert (bag / "keep.txt").read_text() == "precious"
+    proc = _start("/rec_ow", bag, "-p", "overwrite:=true")
+    with ros_context() as (ctx, ex):
+        spin_for(ex, 2.0)
+    _stop(proc)
+    assert proc.returncode == 0
+    assert not (bag / "keep.txt").exists()
+    with Reader(bag) as reader:
+        assert reader.message_count == 0
+
+
+def rclpy_node(ctx):
+    from rclpy.node import Node
+
+    return Node("bag_publisher", context=ctx)

@@ -1,0 +1,1 @@
+"""Reading recorded runs, spectra, statistics, fatigue and figures (no rclpy)."""

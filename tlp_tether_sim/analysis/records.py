@@ -1,0 +1,105 @@
+"""Time histories from the command line's CSV files or from rosbag2 bags (via ``rosbags``)."""
+
+from __future__ import annotations
+
+import csv
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+# Bag topic -> (record field, message attribute path)
+BAG_FIELDS = {
+    "tip_displacement": (("tip_axial_displacement", "vector.z"),
+                         ("tip_transverse_displacement", "vector.x")),
+    "stress/total": (("max_total_stress", "data"),),
+    "stress/bending": (("max_bending_stress", "data"),),
+    "stress/axial": (("max_axial_stress", "data"),),
+    "tension": (("tension", "data"),),
+    "wave_elevation": (("wave_elevation", "data"),),
+}
+
+
+@dataclass
+class Series:
+    """One signal: times [s] and values (SI unit in ``unit``)."""
+
+    time: np.ndarray
+    values: np.ndarray
+    unit: str
+
+
+@dataclass
+class Record:
+    """Named time histories of one run. ``series[name]`` is a :class:`Series`."""
+
+    source: str
+    series: dict[str, Series] = field(default_factory=dict)
+
+    def __getitem__(self, name: str) -> Series:
+        return self.series[name]
+
+    def __contains__(self, name: str) -> bool:
+        return name in self.series
+
+
+UNITS = {"tip_axial_displacement": "m", "tip_transverse_displacement": "m",
+         "max_axial_stress": "Pa", "max_bending_stress": "Pa", "max_total_stress": "Pa",
+         "tension": "N", "wave_elevation": "m"}
+
+
+def read_csv(path: str | Path) -> Record:
+    """A CSV written by ``python -m tlp_tether_sim simulate`` (columns ``<name>_<unit>``)."""
+    with open(path, newline="", encoding="utf-8") as fh:
+        reader = csv.reader(fh)
+        header = next(reader)
+        data = np.array([[float(x) for x in row] for row in reader if row], dtype=float)
+    data = data.reshape(-1, len(header))
+    rec = Record(str(path))
+    t = data[:, 0]
+    for j, col in enumerate(header[1:], start=1):
+        name = next((n for n in UNITS if col.startswith(n)), col)
+        rec.series[name] = Series(t, data[:, j], UNITS.get(name, ""))
+    return rec
+
+
+def _attr(msg, path: str) -> float:
+    for part in path.split("."):
+        msg = getattr(msg, part)
+    return float(msg)
+
+
+def read_bag(path: str | Path, namespace: str = "") -> Record:
+    """A rosbag2 bag (MCAP or sqlite3) of the simulator's topics.
+
+    Times are the messages' header stamps where they have one (sim time), else the bag's
+    receive times, shifted to start at the first stamp.
+    """
+    from rosbags.rosbag2 import Reader
+    from rosbags.typesys import Stores, get_typestore
+
+    store = get_typestore(Stores.ROS2_JAZZY)
+    raw: dict[str, list[tuple[float, float]]] = {}
+    with Reader(path) as reader:
+        for conn, stamp_ns, data in reader.messages():
+            topic = conn.topic.removeprefix(namespace).lstrip("/")
+            if topic not in BAG_FIELDS:
+                continue
+            msg = store.deserialize_cdr(data, conn.msgtype)
+            t = (msg.header.stamp.sec + msg.header.stamp.nanosec * 1e-9
+                 if hasattr(msg, "header") else stamp_ns * 1e-9)
+            for name, attr in BAG_FIELDS[topic]:
+                raw.setdefault(name, []).append((t, _attr(msg, attr)))
+    rec = Record(str(path))
+    for name, rows in raw.items():
+        arr = np.array(rows)
+        rec.series[name] = Series(arr[:, 0], arr[:, 1], UNITS[name])
+    return rec
+
+
+def read_run(path: str | Path) -> Record:
+    """CSV file or bag folder/file, by what ``path`` is."""
+    p = Path(path)
+    if p.suffix == ".csv":
+        return read_csv(p)
+    return read_bag(p)

@@ -1,0 +1,43 @@
+"""Power spectral densities (Welch) and dominant frequencies of recorded signals."""
+
+from __future__ import annotations
+
+import numpy as np
+from scipy import signal
+
+
+def resample_uniform(time: np.ndarray, values: np.ndarray) -> tuple[np.ndarray, float]:
+    """Values on a uniform grid at the median sampling interval (bags may drop or jitter)."""
+    dt = float(np.median(np.diff(time)))
+    grid = np.arange(time[0], time[-1] + 0.5 * dt, dt)
+    return np.interp(grid, time, values), dt
+
+
+def psd(time: np.ndarray, values: np.ndarray, *, segment_seconds: float | None = None
+        ) -> tuple[np.ndarray, np.ndarray]:
+    """One-sided PSD by Welch's method (Hann, 50 % overlap), mean removed.
+
+    Returns
+    -------
+    f : ndarray
+        Frequencies [Hz].
+    pxx : ndarray
+        PSD [unit^2 / Hz].
+    """
+    x, dt = resample_uniform(time, values)
+    n = len(x)
+    if segment_seconds is None:  # four segments (seven with the overlap), at least 256 samples
+        nperseg = min(n, max(256, n // 4))
+    else:
+        nperseg = min(n, max(16, int(segment_seconds / dt)))
+    return signal.welch(x - x.mean(), fs=1.0 / dt, nperseg=nperseg)
+
+
+def dominant_frequencies(time: np.ndarray, values: np.ndarray, count: int = 3) -> list[float]:
+    """Frequencies of the ``count`` highest local maxima of the PSD [Hz], strongest first."""
+    f, p = psd(time, values)
+    peaks, _ = signal.find_peaks(p)
+    if len(peaks) == 0:
+        return [float(f[np.argmax(p)])]
+    order = peaks[np.argsort(p[peaks])[::-1]]
+    return [float(f[i]) for i in order[:count]]

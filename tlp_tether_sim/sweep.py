@@ -1,0 +1,160 @@
+"""Parameter sweeps over local processes or a Dask cluster.
+
+A *task* is a plain dict (preset, parameter changes, tension law, duration, seed) so it pickles
+to any worker; :func:`run_task` turns it into metrics. :func:`run_tasks` maps tasks over a
+``concurrent.futures`` process pool (default) or, given a scheduler address, a
+``dask.distributed`` cluster, and returns the results in task order either way.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+from concurrent.futures import ProcessPoolExecutor, as_completed
+from typing import Any, Iterable, Sequence
+
+import numpy as np
+
+from .analysis.spectra import dominant_frequencies
+from .control import make_law, run_closed_loop
+from .model import SimulationError, Stepper, load_preset
+
+#: Metrics of one run, with their units.
+METRICS = {
+    "max_abs_axial_displacement": "m", "max_abs_transverse_displacement": "m",
+    "rms_axial_displacement": "m", "rms_transverse_displacement": "m",
+    "mean_axial_displacement": "m",
+    "max_total_stress": "Pa", "max_bending_stress": "Pa", "max_abs_axial_stress": "Pa",
+    "axial_peak_frequency": "Hz", "transverse_peak_frequency": "Hz",
+    "min_tension": "N", "max_tension": "N",
+}
+
+
+def make_task(*, preset: str, duration: float, seed: int, changes: dict[str, Any] | None = None,
+              law: dict[str, Any] | None = None, label: str = "", keep_record: bool = False,
+              control_period: float = 1.0) -> dict[str, Any]:
+    """One run: ``law`` is e.g. ``{"mode": "harmonic", "amplitude": 1e6, "omega": 6.0}``."""
+    return {"preset": preset, "duration": float(duration), "seed": int(seed),
+            "changes": dict(changes or {}), "law": dict(law or {}), "label": label,
+            "keep_record": keep_record, "control_period": control_period}
+
+
+def run_task(task: dict[str, Any]) -> dict[str, Any]:
+    """Run one task; returns its metrics (and a decimated record when asked)."""
+    p = load_preset(task["preset"], **task["changes"], wave_seed=task["seed"])
+    stepper = Stepper(p)
+    law_spec = task["law"]
+    out: dict[str, Any] = {"label": task["label"], "seed": task["seed"], "status": "ok"}
+    try:
+        if law_spec:
+            spec = dict(law_spec)
+            mode = spec.pop("mode")
+            law = make_law(mode, t0=spec.pop("t0", p.tension), t_min=p.tension_min,
+                           t_max=p.tension_max, **spec)
+            steps = int(round(task["duration"] / p.time_step))
+            if mode == "feedback":  # closed loop, one update per control period
+                rec = run_closed_loop(stepper, law, task["duration"], task["control_period"])
+            else:  # open loop: the whole history at compiled speed, sampled every step
+                times = p.time_step * np.arange(steps)
+                rec = stepper.advance(np.array([law.tension(x, 0.0, 0.0) for x in times]))
+        else:
+            rec = stepper.advance(p.tension, steps=int(round(task["duration"] / p.time_step)))
+    except SimulationError as err:
+        out.update({k: math.nan for k in METRICS}, status=f"diverged: {err}")
+        return out
+    t, u, v = rec[:, 0], rec[:, 1], rec[:, 2]
+    out.update({
+        "max_abs_axial_displacement": float(np.max(np.abs(u))),
+        "max_abs_transverse_displacement": float(np.max(np.abs(v))),
+        "rms_axial_displacement": float(np.std(u)), "rms_transverse_displacement": float(np.std(v)),
+        "mean_axial_displacement": float(np.mean(u)),
+        "max_total_stress": float(rec[:, 5].max()), "max_bending_stress": float(rec[:, 4].max()),
+        "max_abs_axial_stress": float(np.max(np.abs(rec[:, 3]))),
+        "axial_peak_frequency": dominant_frequencies(t, u, 1)[0],
+        "transverse_peak_frequency": dominant_frequencies(t, v, 1)[0],
+        "min_tension": float(rec[:, 6].min()), "max_tension": float(rec[:, 6].max()),
+    })
+    if task["keep_record"]:
+        every = max(1, len(rec) // 20000)
+        out["record"] = rec[::every]
+    return out
+
+
+def _progress(total: int, desc: str, enabled: bool):
+    if not enabled:
+        return None
+    from tqdm import tqdm
+
+    return tqdm(total=total, desc=desc, unit="run")
+
+
+def run_tasks(tasks: Sequence[dict[str, Any]], *, workers: int | None = None,
+              dask_address: str | None = None, progress: bool = False,
+              desc: str = "sweep") -> list[dict[str, Any]]:
+    """Results of ``tasks`` in order, computed in parallel.
+
+    Parameters
+    ----------
+    workers : int, optional
+        Local processes (default: CPU count); 1 runs in this process.
+    dask_address : str, optional
+        Scheduler address (``tcp://host:8786``) or a ``dask.distributed.Client``: run there.
+    """
+    results: list[dict[str, Any] | None] = [None] * len(tasks)
+    bar = _progress(len(tasks), desc, progress)
+    if dask_address is not None:
+        from dask.distributed import Client
+        from dask.distributed import as_completed as dask_completed
+
+        client = dask_address if isinstance(dask_address, Client) else Client(dask_address)
+        try:
+            futures = client.map(run_task, list(tasks), pure=False)
+            index = {f.key: i for i, f in enumerate(futures)}
+            for fut in dask_completed(futures):
+                results[index[fut.key]] = fut.result()
+                if bar:
+                    bar.update()
+        finally:
+            if client is not dask_address:
+                client.close()
+    elif (workers or os.cpu_count() or 1) == 1:
+        for i, task in enumerate(tasks):
+            results[i] = run_task(task)
+            if bar:
+                bar.update()
+    else:
+        with ProcessPoolExecutor(max_workers=workers) as pool:
+            futures = {pool.submit(run_task, task): i for i, task in enumerate(tasks)}
+            for fut in as_completed(futures):
+                results[futures[fut]] = fut.result()
+                if bar:
+                    bar.update()
+    if bar:
+        bar.close()
+    return results  # type: ignore[return-value]
+
+
+def aggregate(results: Iterable[dict[str, Any]], labels: Sequence[str]) -> dict[str, dict[str, Any]]:
+    """Mean, standard deviation, min and max over seeds of every metric, per label."""
+    by_label: dict[str, list[dict[str, Any]]] = {label: [] for label in labels}
+    for r in results:
+        by_label[r["label"]].append(r)
+    out = {}
+    for label, rows in by_label.items():
+        agg: dict[str, Any] = {"seeds": len(rows), "diverged": sum(r["status"] != "ok" for r in rows)}
+        for m in METRICS:
+            vals = np.array([r[m] for r in rows if r["status"] == "ok"], dtype=float)
+            agg[m] = {"mean": float(vals.mean()) if vals.size else math.nan,
+                      "std": float(vals.std(ddof=1)) if vals.size > 1 else 0.0,
+                      "min": float(vals.min()) if vals.size else math.nan,
+                      "max": float(vals.max()) if vals.size else math.nan}
+        out[label] = agg
+    return out
+
+
+def parse_values(text: str) -> list[float]:
+    """``"9,12,15"`` or ``"start:stop:count"`` (inclusive linspace) as numbers."""
+    if ":" in text:
+        a, b, n = text.split(":")
+        return [float(x) for x in np.linspace(float(a), float(b), int(n))]
+    return [float(x) for x in text.split(",") if x.strip()]
