@@ -32,7 +32,8 @@ def test_sn_curve_is_continuous_at_the_knee_and_thickness_raises_damage():
     s_knee = (10 ** 11.764 / 1e6) ** (1 / 3)
     lo = DNV_D_CATHODIC.cycles_to_failure(np.array([s_knee * 1.00001]), 0.025)[0]
     hi = DNV_D_CATHODIC.cycles_to_failure(np.array([s_knee * 0.99999]), 0.025)[0]
-    assert lo == pytest.approx(1e6, rel=1e-3) and hi == pytest.approx(1e6, rel=1e-3)
+    # the published log a values are rounded: continuous to 0.2 %
+    assert lo == pytest.approx(1e6, rel=2e-3) and hi == pytest.approx(1e6, rel=2e-3)
     thin = DNV_D_CATHODIC.cycles_to_failure(np.array([50.0]), 0.025)[0]
     thick = DNV_D_CATHODIC.cycles_to_failure(np.array([50.0]), 0.030)[0]
     assert thick < thin
