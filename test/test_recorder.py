@@ -4,6 +4,7 @@ import signal
 import subprocess
 import sys
 
+import numpy as np
 import pytest
 from geometry_msgs.msg import Vector3Stamped
 from rosbags.rosbag2 import Reader
@@ -91,3 +92,35 @@ def rclpy_node(ctx):
     from rclpy.node import Node
 
     return Node("bag_publisher", context=ctx)
+
+
+def test_simulator_run_recorded_in_process_then_plotted(tmp_path):
+    from rclpy.parameter import Parameter
+
+    from tlp_tether_sim.analysis.records import read_bag
+    from tlp_tether_sim.nodes.recorder import Recorder
+    from tlp_tether_sim.nodes.simulator import Simulator
+
+    bag = tmp_path / "sim_bag"
+    with ros_context() as (ctx, ex):
+        sim = Simulator(context=ctx, namespace="/recsim", parameter_overrides=[
+            Parameter("real_time_factor", value=20.0)])
+        rec = Recorder(context=ctx, namespace="/recsim",
+                       parameter_overrides=[Parameter("output", value=str(bag))])
+        for n in (sim, rec):
+            ex.add_node(n)
+        assert spin_until(ex, lambda: rec.written.get("/recsim/tip_displacement", 0) > 500, 60)
+        sim.destroy_node()
+        spin_for(ex, 0.3)
+        rec.close()
+        written = dict(rec.written)
+        assert written == rec.received
+    run = read_bag(bag, namespace="/recsim")
+    assert len(run["tip_transverse_displacement"].values) == written["/recsim/tip_displacement"]
+    assert len(run["tension"].values) == written["/recsim/tension"]
+    t = run["tip_axial_displacement"].time
+    assert np.all(np.diff(t) > 0)  # sim-time stamps
+    out = subprocess.run([sys.executable, "-m", "tlp_tether_sim", "plot", str(bag), "--out",
+                          str(tmp_path / "figs")], capture_output=True, text=True, timeout=300)
+    assert out.returncode == 0, out.stderr
+    assert (tmp_path / "figs" / "psd.png").is_file() and "tip_transverse_displacement" in out.stdout

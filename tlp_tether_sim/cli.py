@@ -169,7 +169,9 @@ def cmd_plot(args: argparse.Namespace) -> int:
     from .analysis.records import read_run
     from .analysis.statistics import format_summary, summarize
 
-    rec = read_run(args.run)
+    rec = read_run(args.run, args.namespace)
+    if "tip_axial_displacement" not in rec:
+        raise ParameterError(f"{args.run}: no tip_displacement data found")
     out = args.out or Path(args.run).with_suffix("")
     if out == Path(args.run):
         out = Path(str(args.run) + "_plots")
@@ -275,6 +277,7 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("plot", help="figures and statistics of a CSV or a rosbag2 bag")
     p.add_argument("run", help="CSV from 'simulate', or a bag folder/file from 'recorder'")
     p.add_argument("--out", type=Path, help="folder for the PNG files (default: beside the run)")
+    p.add_argument("--namespace", default="", help="simulator namespace in a bag holding several")
     p.add_argument("--thickness", type=float, default=0.03,
                    help="wall thickness for the S-N thickness correction [m]")
     p.set_defaults(func=cmd_plot)

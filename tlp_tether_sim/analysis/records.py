@@ -70,8 +70,9 @@ def _attr(msg, path: str) -> float:
 
 
 def read_bag(path: str | Path, namespace: str = "") -> Record:
-    """A rosbag2 bag (MCAP or sqlite3) of the simulator's topics.
+    """A rosbag2 bag (MCAP or sqlite3) of the simulator's topics, in any namespace.
 
+    ``namespace`` picks one simulator when the bag holds several (e.g. ``/tendon1``).
     Times are the messages' header stamps where they have one (sim time), else the bag's
     receive times, shifted to start at the first stamp.
     """
@@ -82,8 +83,10 @@ def read_bag(path: str | Path, namespace: str = "") -> Record:
     raw: dict[str, list[tuple[float, float]]] = {}
     with Reader(path) as reader:
         for conn, stamp_ns, data in reader.messages():
-            topic = conn.topic.removeprefix(namespace).lstrip("/")
-            if topic not in BAG_FIELDS:
+            if namespace and not conn.topic.startswith(namespace.rstrip("/") + "/"):
+                continue
+            topic = next((k for k in BAG_FIELDS if conn.topic.endswith("/" + k)), None)
+            if topic is None:
                 continue
             msg = store.deserialize_cdr(data, conn.msgtype)
             t = (msg.header.stamp.sec + msg.header.stamp.nanosec * 1e-9
@@ -97,9 +100,9 @@ def read_bag(path: str | Path, namespace: str = "") -> Record:
     return rec
 
 
-def read_run(path: str | Path) -> Record:
+def read_run(path: str | Path, namespace: str = "") -> Record:
     """CSV file or bag folder/file, by what ``path`` is."""
     p = Path(path)
     if p.suffix == ".csv":
         return read_csv(p)
-    return read_bag(p)
+    return read_bag(p, namespace)
