@@ -1,7 +1,6 @@
 """Analysis: fatigue against a hand count, spectra, reading runs back, the plot command."""
 
 import json
-import math
 import subprocess
 import sys
 from pathlib import Path

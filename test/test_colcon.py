@@ -84,7 +84,9 @@ def test_installed_simulator_starts_and_publishes(workspace):
             probe = Probe(ctx, {"/colcon_check/tip_displacement": Vector3Stamped})
             ex.add_node(probe)
             # the first start compiles the numba kernels of the installed copy
-            assert spin_until(ex, lambda: len(probe.msgs["/colcon_check/tip_displacement"]) > 5, 180)
+            received = spin_until(
+                ex, lambda: len(probe.msgs["/colcon_check/tip_displacement"]) > 5 or
+                proc.poll() is not None, 180) and proc.poll() is None
     finally:
         proc.send_signal(signal.SIGINT)
         try:
@@ -92,6 +94,7 @@ def test_installed_simulator_starts_and_publishes(workspace):
         except subprocess.TimeoutExpired:
             proc.kill()
             out, _ = proc.communicate()
+    assert received, out
     assert proc.returncode == 0, out
     assert "preset 'tether'" in out
     assert str(workspace / "install") in subprocess.run(

@@ -15,7 +15,7 @@ from tlp_tether_sim.nodes.controller import Controller
 from tlp_tether_sim.nodes.ros_time import to_msg
 from tlp_tether_sim.nodes.simulator import Simulator
 
-from ros_helpers import Probe, ros_context, spin_for, spin_until
+from ros_helpers import Probe, ros_context, spin_until
 
 T0 = 1252.5 * TONNE_FORCE  # the paper's sec. 4.1.2
 

@@ -1,7 +1,6 @@
 """The simulator node in-process: topics, commands, services, parameters, namespaces, pacing."""
 
 import math
-import time
 
 import numpy as np
 import pytest
@@ -12,7 +11,7 @@ from rclpy.parameter import Parameter
 from std_msgs.msg import Float64
 from std_srvs.srv import SetBool, Trigger
 
-from tlp_tether_sim.model import Beam, load_preset, static_equilibrium
+from tlp_tether_sim.model import Beam, static_equilibrium
 from tlp_tether_sim.nodes.ros_time import from_msg
 from tlp_tether_sim.nodes.simulator import Simulator
 

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 from scipy import signal
 
-from tlp_tether_sim.model import (Beam, SimulationError, Stepper, load_preset,
+from tlp_tether_sim.model import (SimulationError, Stepper, load_preset,
                                   natural_frequencies)
 from tlp_tether_sim.model.morison import morison_coefficients, morison_load
 

@@ -1,7 +1,6 @@
 """Study runner and sweeps: outputs, and the same results on local processes and on Dask."""
 
 import csv
-import math
 
 import numpy as np
 import pytest

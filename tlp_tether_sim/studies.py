@@ -17,7 +17,7 @@ from typing import Any, Callable
 
 import numpy as np
 
-from .model import TONNE_FORCE, load_preset
+from .model import TONNE_FORCE, Beam, load_preset, natural_frequencies
 from .sweep import METRICS, aggregate, make_task, run_tasks
 
 MPA = 1e6
@@ -139,16 +139,21 @@ def _tether_tension() -> Study:
          ("max_total_stress", "max total stress [MPa]", MPA),
          ("max_abs_transverse_displacement", "max |v(L)| [m]", 1),
          ("transverse_peak_frequency", "transverse PSD peak [Hz]", 1),
+         ("first_transverse_mode", "1st transverse mode [Hz]", 1),
          ("axial_peak_frequency", "axial PSD peak [Hz]", 1)],
         [("bending stress falls with tension", lambda a: _decreasing(a, labels, "max_bending_stress")),
          ("total stress falls, then rises with tension",
           lambda a: _falls_then_rises(a, labels, "max_total_stress")),
          ("transverse PSD peaks move up with tension",
           lambda a: _increasing(a, labels[1:], "transverse_peak_frequency")),
+         ("higher tension, higher transverse natural frequencies (linear modes about the "
+          "static state)", lambda a: _increasing(a, labels, "first_transverse_mode")),
          ("transverse displacement falls as tension rises from zero",
           lambda a: _decreasing(a, labels[:3], "max_abs_transverse_displacement"))],
         note="The tether is buoyant (net buoyancy ~857 N/m), so even at zero end tension it is "
-             "in tension along its length; PSD-peak trend read from 1562.5 t up.")
+             "in tension along its length; PSD-peak trend read from 1562.5 t up. The dominant "
+             "transverse PSD peak is the wave-forced one; the natural frequencies are listed "
+             "from the linear modes.")
 
 
 def _feedback() -> Study:
@@ -222,6 +227,10 @@ def run_study(name: str, *, seeds: int = 3, out: str | Path = "out", duration: f
                         desc=name)
     labels = [c.label for c in study.cases]
     agg = aggregate(results, labels)
+    for c in study.cases:  # deterministic: the linear modes about each case's static state
+        p = load_preset(study.preset, **c.changes)
+        f1 = float(natural_frequencies(Beam.from_parameters(p), p.tension).transverse_hz[0])
+        agg[c.label]["first_transverse_mode"] = {"mean": f1, "std": 0.0, "min": f1, "max": f1}
     folder = Path(out) / name
     folder.mkdir(parents=True, exist_ok=True)
     write_results_csv(folder / "results.csv", results)
@@ -248,12 +257,14 @@ def write_summary_csv(path: Path, study: Study, agg: dict) -> None:
         head = ["case", study.x_name, "seeds"]
         for m in METRICS:
             head += [f"{m}_mean_{METRICS[m].lower()}", f"{m}_std_{METRICS[m].lower()}"]
+        head.append("first_transverse_mode_hz")
         w.writerow(head)
         for c in study.cases:
             a = agg[c.label]
             row = [c.label, c.x, a["seeds"]]
             for m in METRICS:
                 row += [f"{a[m]['mean']:.9g}", f"{a[m]['std']:.9g}"]
+            row.append(f"{a['first_transverse_mode']['mean']:.9g}")
             w.writerow(row)
 
 

@@ -152,15 +152,34 @@ def _with_anchor(q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
 
 
 @njit(cache=True)
+def _segment(q: np.ndarray, j: int, h: float) -> tuple[float, float]:
+    """Slope v' and strain u' + v'^2/2 of segment j (between nodes j and j+1; node 0 fixed)."""
+    uj = q[2 * j - 2] if j > 0 else 0.0
+    vj = q[2 * j - 1] if j > 0 else 0.0
+    s = (q[2 * j + 1] - vj) / h
+    return s, (q[2 * j] - uj) / h + 0.5 * s * s
+
+
+@njit(cache=True)
+def _add_outer(band: np.ndarray, idx: np.ndarray, w: np.ndarray, c: float) -> None:
+    """band[idx, idx] += c w w^T, skipping the fixed anchor DOFs (idx < 0)."""
+    bw = (band.shape[1] - 1) // 2
+    for a in range(idx.shape[0]):
+        if idx[a] < 0:
+            continue
+        for b in range(idx.shape[0]):
+            if idx[b] >= 0:
+                band[idx[a], idx[b] - idx[a] + bw] += c * w[a] * w[b]
+
+
+@njit(cache=True)
 def internal_force(q: np.ndarray, n: int, h: float, ea: float, ei: float, k0: float,
                    out: np.ndarray) -> None:
     """out = dV/dq, the elastic restoring force on every DOF [N]; ``q`` shape (2N,)."""
     out[:] = 0.0
     for j in range(n):  # segment between node j and j+1
-        uj = q[2 * j - 2] if j > 0 else 0.0
-        vj = q[2 * j - 1] if j > 0 else 0.0
-        s = (q[2 * j + 1] - vj) / h
-        axial = ea * ((q[2 * j] - uj) / h + 0.5 * s * s)
+        s, strain = _segment(q, j, h)
+        axial = ea * strain
         if j > 0:
             out[2 * j - 2] -= axial
             out[2 * j - 1] -= axial * s
@@ -184,43 +203,22 @@ def add_tangent(q: np.ndarray, n: int, h: float, ea: float, ei: float, k0: float
     g = np.empty(4)
     idx = np.empty(4, dtype=np.int64)
     for j in range(n):
-        uj = q[2 * j - 2] if j > 0 else 0.0
-        vj = q[2 * j - 1] if j > 0 else 0.0
-        s = (q[2 * j + 1] - vj) / h
-        axial = ea * ((q[2 * j] - uj) / h + 0.5 * s * s)
+        s, strain = _segment(q, j, h)
         g[0], g[1], g[2], g[3] = -1.0, -s, 1.0, s
         idx[0], idx[1], idx[2], idx[3] = 2 * j - 2, 2 * j - 1, 2 * j, 2 * j + 1
-        c = scale * ea / h
-        geo = scale * axial / h
-        for a in range(4):
-            ia = idx[a]
-            if ia < 0:
-                continue
-            for b in range(4):
-                ib = idx[b]
-                if ib < 0:
-                    continue
-                band[ia, ib - ia + bw] += c * g[a] * g[b]
-        # geometric stiffness on the v-v block
+        _add_outer(band, idx, g, scale * ea / h)
+        # geometric stiffness N/h on the v-v block
+        geo = scale * ea * strain / h
         band[2 * j + 1, bw] += geo
         if j > 0:
             band[2 * j - 1, bw] += geo
             band[2 * j - 1, 2 + bw] -= geo
             band[2 * j + 1, -2 + bw] -= geo
-    c = scale * ei / (h * h * h)
+    w = np.array([1.0, -2.0, 1.0])
+    rows = np.empty(3, dtype=np.int64)
     for i in range(1, n):
-        w0, w1, w2 = 1.0, -2.0, 1.0
-        rows = (2 * i - 3, 2 * i - 1, 2 * i + 1)
-        ws = (w0, w1, w2)
-        for a in range(3):
-            ra = rows[a]
-            if ra < 0:
-                continue
-            for b in range(3):
-                rb = rows[b]
-                if rb < 0:
-                    continue
-                band[ra, rb - ra + bw] += c * ws[a] * ws[b]
+        rows[0], rows[1], rows[2] = 2 * i - 3, 2 * i - 1, 2 * i + 1
+        _add_outer(band, rows, w, scale * ei / (h * h * h))
     band[1, bw] += scale * k0
 
 
@@ -236,10 +234,7 @@ def stress_profile(q: np.ndarray, n: int, h: float, e: float, outer_diameter: fl
     """
     prev = 0.0
     for j in range(n):
-        uj = q[2 * j - 2] if j > 0 else 0.0
-        vj = q[2 * j - 1] if j > 0 else 0.0
-        s = (q[2 * j + 1] - vj) / h
-        sa = e * ((q[2 * j] - uj) / h + 0.5 * s * s)
+        sa = e * _segment(q, j, h)[1]
         axial[j] = sa if j == 0 else 0.5 * (prev + sa)
         prev = sa
     axial[n] = prev

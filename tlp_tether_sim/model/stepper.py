@@ -129,7 +129,7 @@ def gen_alpha_step(q, qd, qdd, t, dt, tension, follower, n, h, ea, ei, k0, mass,
     ``work`` is (6, 2N) scratch, ``nwork`` (7, max(N, P)) scratch, ``band`` (2N, 9).
     """
     dof = 2 * n
-    a_new, q1, qa, va, aa, res = work[0], work[1], work[2], work[3], work[4], work[5]
+    a_new, qa, va, aa, res = work[0], work[2], work[3], work[4], work[5]
     w_y, w_x, dw_y, dw_x = nwork[0, :n], nwork[1, :n], nwork[2, :n], nwork[3, :n]
     w_rel = nwork[4, :n]
     p_count = omega.shape[0]

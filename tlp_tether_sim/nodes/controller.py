@@ -10,10 +10,8 @@ import math
 import sys
 from typing import Any
 
-import rclpy
 from geometry_msgs.msg import Vector3Stamped
 from rcl_interfaces.msg import FloatingPointRange, ParameterDescriptor, SetParametersResult
-from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 from rclpy.parameter import Parameter
 from rclpy.qos import QoSProfile
@@ -25,6 +23,7 @@ from ..control.laws import MODES
 from ..model import ParameterError
 from ..model.presets import PRESETS, load_preset
 from .ros_parameters import declare_specs
+from .spin import spin_node
 from .ros_time import from_msg
 
 
@@ -123,22 +122,7 @@ class Controller(Node):
 
 def main(args: list[str] | None = None) -> int:
     """Entry point of ``ros2 run tlp_tether_sim controller``."""
-    rclpy.init(args=args)
-    node = None
-    code = 0
-    try:
-        node = Controller()
-        rclpy.spin(node)
-    except (KeyboardInterrupt, ExternalShutdownException):
-        pass
-    except (ParameterError, FileNotFoundError, ValueError) as err:
-        print(f"controller: {err}", file=sys.stderr)
-        code = 1
-    finally:
-        if node is not None:
-            node.destroy_node()
-        rclpy.try_shutdown()
-    return code
+    return spin_node(Controller, args, name="controller", errors=(ParameterError, FileNotFoundError, ValueError))
 
 
 if __name__ == "__main__":

@@ -5,14 +5,13 @@ from __future__ import annotations
 import sys
 from typing import Any
 
-import rclpy
 from geometry_msgs.msg import Vector3Stamped
 from rclpy.clock import Clock, ClockType
-from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 from std_msgs.msg import Float64
 
 from ..model import TONNE_FORCE
+from .spin import spin_node
 from .ros_time import from_msg
 
 
@@ -55,18 +54,7 @@ class Monitor(Node):
 
 def main(args: list[str] | None = None) -> int:
     """Entry point of ``ros2 run tlp_tether_sim monitor``."""
-    rclpy.init(args=args)
-    node = None
-    try:
-        node = Monitor()
-        rclpy.spin(node)
-    except (KeyboardInterrupt, ExternalShutdownException):
-        pass
-    finally:
-        if node is not None:
-            node.destroy_node()
-        rclpy.try_shutdown()
-    return 0
+    return spin_node(Monitor, args, name="monitor", errors=())
 
 
 if __name__ == "__main__":

@@ -17,11 +17,11 @@ import time
 from pathlib import Path
 from typing import Any
 
-import rclpy
 from rcl_interfaces.msg import ParameterDescriptor
-from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 from rclpy.qos import QoSProfile
+
+from .spin import spin_node
 
 #: The simulator's topics (relative) and their types.
 DEFAULT_TOPICS = {
@@ -120,23 +120,7 @@ class Recorder(Node):
 
 def main(args: list[str] | None = None) -> int:
     """Entry point of ``ros2 run tlp_tether_sim recorder``."""
-    rclpy.init(args=args)
-    node = None
-    code = 0
-    try:
-        node = Recorder()
-        rclpy.spin(node)
-    except (KeyboardInterrupt, ExternalShutdownException):
-        pass
-    except RecorderError as err:
-        print(f"recorder: {err}", file=sys.stderr)
-        code = 1
-    finally:
-        if node is not None:
-            node.close()
-            node.destroy_node()
-        rclpy.try_shutdown()
-    return code
+    return spin_node(Recorder, args, name="recorder", errors=(RecorderError,))
 
 
 if __name__ == "__main__":

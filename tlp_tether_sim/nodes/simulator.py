@@ -15,13 +15,11 @@ import sys
 import time
 from typing import Any
 
-import rclpy
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from geometry_msgs.msg import PoseStamped, Vector3Stamped
 from nav_msgs.msg import Path
 from rcl_interfaces.msg import FloatingPointRange, ParameterDescriptor, SetParametersResult
 from rclpy.clock import Clock, ClockType
-from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 from rclpy.parameter import Parameter
 from rclpy.qos import QoSProfile
@@ -34,6 +32,7 @@ from ..model import ParameterError, SimulationError, Stepper, TetherParameters
 from ..model.parameters import SPECS
 from ..model.presets import PRESETS, load_preset
 from .ros_parameters import declare_specs
+from .spin import spin_node
 from .ros_time import to_msg
 
 TICK_PERIOD = 0.005  # s of wall time between pacing callbacks
@@ -306,22 +305,7 @@ class Simulator(Node):
 
 def main(args: list[str] | None = None) -> int:
     """Entry point of ``ros2 run tlp_tether_sim simulator``."""
-    rclpy.init(args=args)
-    node = None
-    code = 0
-    try:
-        node = Simulator()
-        rclpy.spin(node)
-    except (KeyboardInterrupt, ExternalShutdownException):
-        pass
-    except (ParameterError, FileNotFoundError) as err:
-        print(f"simulator: {err}", file=sys.stderr)
-        code = 1
-    finally:
-        if node is not None:
-            node.destroy_node()
-        rclpy.try_shutdown()
-    return code
+    return spin_node(Simulator, args, name="simulator", errors=(ParameterError, FileNotFoundError))
 
 
 if __name__ == "__main__":

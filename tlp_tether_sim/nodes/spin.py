@@ -1,0 +1,37 @@
+"""The one ``main()`` of every node: init, spin, clean shutdown on Ctrl-C or SIGTERM."""
+
+from __future__ import annotations
+
+import sys
+from typing import Callable
+
+import rclpy
+from rclpy.executors import ExternalShutdownException
+from rclpy.node import Node
+
+
+def spin_node(factory: Callable[[], Node], args: list[str] | None, *, name: str,
+              errors: tuple[type[BaseException], ...] = ()) -> int:
+    """Create the node with ``factory`` and spin it; 1 (with the reason) on a start-up error.
+
+    A node with a ``close()`` method (the recorder) has it called before it is destroyed.
+    """
+    rclpy.init(args=args)
+    node = None
+    code = 0
+    try:
+        node = factory()
+        rclpy.spin(node)
+    except (KeyboardInterrupt, ExternalShutdownException):
+        pass
+    except errors as err:
+        print(f"{name}: {err}", file=sys.stderr)
+        code = 1
+    finally:
+        if node is not None:
+            close = getattr(node, "close", None)
+            if close is not None:
+                close()
+            node.destroy_node()
+        rclpy.try_shutdown()
+    return code
