@@ -321,7 +321,7 @@ def summary_markdown(study: Study, agg: dict, trends, seeds: int, duration: floa
              "(mean +- standard deviation over seeds; paper values in brackets where it gives them).", ""]
     if study.note:
         lines += [study.note, ""]
-    head = "| case | " + " | ".join(h for _, h, _ in study.columns) + " |"
+    head = "| case | " + " | ".join(h.replace("|", "\\|") for _, h, _ in study.columns) + " |"
     lines += [head, "|" + " --- |" * (len(study.columns) + 1)]
     for c in study.cases:
         cells = []
