@@ -142,3 +142,17 @@ def test_spring_between_pinned_and_clamped():
         f.append(natural_frequencies(Beam.from_parameters(p), 1e4).transverse_hz[0])
     assert all(np.diff(f) > 0)                           # stiffer base, higher frequency
     assert f[-2] == pytest.approx(f[-1], rel=1e-2)       # large K -> clamped
+
+
+def test_follower_load_removes_the_string_restoring_force():
+    # with the tension along the tangent the top loses the -T v'(L) restoring force
+    dead = load_preset("tether", nodes=40)
+    follow = dead.replace(tension_direction="follower")
+    f_dead = natural_frequencies(Beam.from_parameters(dead), dead.tension).transverse_hz[0]
+    f_follow = natural_frequencies(Beam.from_parameters(follow), follow.tension).transverse_hz[0]
+    assert f_follow < 0.5 * f_dead
+    # a string under a follower load has nothing left to hold its top: its lowest mode -> 0
+    string = vacuum_rod(tension=1.0e5, nodes=100, tension_direction="follower")
+    f = natural_frequencies(Beam.from_parameters(string), string.tension).transverse_hz[0]
+    exact_dead = math.sqrt(string.tension / string.mass_per_length) / (4 * string.length)
+    assert np.isnan(f) or f < 0.05 * exact_dead

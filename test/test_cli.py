@@ -64,3 +64,38 @@ def test_simulate_writes_csv_with_header(tmp_path):
     assert float(rows[0]["tension_n"]) == pytest.approx(1562.5 * 9810)
     meta = json.loads(out.with_suffix(".json").read_text())
     assert meta["parameters"]["significant_wave_height"] == 12.0
+
+
+def test_simulate_harmonic_law_and_fatigue_at_the_most_loaded_section(tmp_path):
+    out = tmp_path / "h.csv"
+    r = run("simulate", "--duration", "60", "--out", str(out), "--mode", "harmonic",
+            "--amplitude", "3.0e6", "--frequency", "6.0", "--set", "significant_wave_height=0")
+    rows = list(csv.DictReader(out.open()))
+    t = [float(x["time_s"]) for x in rows]
+    tension = [float(x["tension_n"]) for x in rows]
+    t0 = 1562.5 * 9810
+    # the law is applied over the step that ends at t: T0 - S cos(w (t - dt))
+    assert tension[10] == pytest.approx(t0 - 3.0e6 * math.cos(6.0 * (t[10] - 0.02)), rel=1e-8)
+    meta = json.loads(out.with_suffix(".json").read_text())
+    f = meta["fatigue"]
+    assert meta["tension_law"] == "harmonic" and "DNV-RP-C203" in f["curve"]
+    # calm sea: at least the harmonic range 2 S / A (plus the ringing of the start from T0)
+    area = math.pi / 4 * (1.0 - 0.94**2)
+    assert f["max_range_pa"] >= 0.99 * 2 * 3.0e6 / area
+    # the same damage from an independent run of the model at the section reported
+    import numpy as np
+
+    from tlp_tether_sim.analysis.fatigue import miner_damage
+    from tlp_tether_sim.control import HarmonicTension
+    from tlp_tether_sim.model import Stepper, load_preset
+
+    p = load_preset("tether", significant_wave_height=0.0)
+    law = HarmonicTension(p.tension, 3.0e6, 6.0)
+    steps = 3000
+    hist = np.zeros((steps, p.nodes + 1))
+    rec = Stepper(p).advance(np.array([law.tension(k * p.time_step) for k in range(steps)]),
+                             stress_history=hist)
+    k = int(round(f["section_x_m"] / (p.length / p.nodes)))
+    mine = miner_damage(hist[:, k], rec[-1, 0] - rec[0, 0], thickness=0.03)
+    assert f["miner_damage"] == pytest.approx(mine.damage, rel=1e-9)
+    assert "most loaded section" in r.stdout

@@ -9,7 +9,7 @@ from rclpy.parameter import Parameter
 from std_msgs.msg import Float64
 
 from tlp_tether_sim.control import (ConstantTension, FeedbackTension, HarmonicTension,
-                                    run_closed_loop)
+                                    run_law)
 from tlp_tether_sim.model import TONNE_FORCE, Stepper, load_preset
 from tlp_tether_sim.nodes.controller import Controller
 from tlp_tether_sim.nodes.ros_time import to_msg
@@ -41,7 +41,7 @@ def test_feedback_law_steps_up_and_back_down():
 
 
 def _max_tip(law, p, duration=600.0):
-    rec = run_closed_loop(Stepper(p), law, duration, control_period=1.0)
+    rec = run_law(Stepper(p), law, duration, control_period=1.0)[0]
     return np.abs(rec[:, 2]).max(), np.abs(rec[:, 1]).max()
 
 

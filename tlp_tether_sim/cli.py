@@ -92,49 +92,29 @@ def cmd_modes(args: argparse.Namespace) -> int:
 
 
 def simulate(params: TetherParameters, duration: float, *, progress: bool = False,
-             chunk_steps: int = 2000, tension_law=None) -> np.ndarray:
-    """Run ``duration`` seconds as fast as possible; rows of :data:`RECORD_COLUMNS`.
+             law=None, control_period: float = 1.0) -> tuple[np.ndarray, np.ndarray]:
+    """Run ``duration`` seconds as fast as possible (see :func:`tlp_tether_sim.control.run_law`).
 
-    Parameters
-    ----------
-    tension_law : callable, optional
-        ``law(times, tip_transverse) -> tensions`` for each chunk of steps (times shape (S,) [s]);
-        default: the constant ``params.tension``.
+    Returns the records (S, 8) and the total stress at every node (S, N + 1) [Pa].
     """
-    stepper = Stepper(params)
-    total = int(round(duration / params.time_step))
-    rows = []
+    from .control import run_law
+
     bar = None
     if progress:
         from tqdm import tqdm
 
-        bar = tqdm(total=total, unit="step", desc="simulate", file=sys.stderr)
-    done = 0
-    while done < total:
-        n = min(chunk_steps, total - done)
-        if tension_law is None:
-            tensions = np.full(n, params.tension)
-        else:
-            times = stepper.time + params.time_step * np.arange(n)
-            tensions = tension_law(times, stepper.tip.transverse)
-        try:
-            rows.append(stepper.advance(tensions))
-        except SimulationError as err:
-            if bar:
-                bar.close()
-            rows.append(err.records)
-            failure = SimulationError(f"{err}; {sum(len(r) for r in rows)} steps kept")
-            failure.records = np.concatenate(rows)
-            raise failure from err
-        done += n
+        bar = tqdm(total=int(round(duration / params.time_step)), unit="step", desc="simulate",
+                   file=sys.stderr)
+    try:
+        return run_law(Stepper(params), law, duration, control_period=control_period,
+                       stress_history=True, on_chunk=bar.update if bar else None)
+    finally:
         if bar:
-            bar.update(n)
-    if bar:
-        bar.close()
-    return np.concatenate(rows) if rows else np.zeros((0, len(RECORD_COLUMNS)))
+            bar.close()
 
 
-def write_csv(path: Path, records: np.ndarray, params: TetherParameters, every: int = 1) -> None:
+def write_csv(path: Path, records: np.ndarray, params: TetherParameters, every: int = 1,
+              extra: dict[str, Any] | None = None) -> None:
     """CSV with a header row (names carry units) and a JSON sidecar with every parameter."""
     path.parent.mkdir(parents=True, exist_ok=True)
     with open(path, "w", newline="", encoding="utf-8") as fh:
@@ -143,24 +123,47 @@ def write_csv(path: Path, records: np.ndarray, params: TetherParameters, every: 
         for row in records[::every]:
             w.writerow([f"{x:.9g}" for x in row])
     meta = {"tlp_tether_sim": __version__, "columns": CSV_COLUMNS,
-            "parameters": _json_safe(params.to_dict())}
-    path.with_suffix(".json").write_text(json.dumps(meta, indent=2, allow_nan=False) + "\n")
+            "parameters": _json_safe(params.to_dict()), **(extra or {})}
+    path.with_suffix(".json").write_text(json.dumps(_json_safe(meta), indent=2, allow_nan=False) + "\n")
 
 
 def cmd_simulate(args: argparse.Namespace) -> int:
+    from .analysis.fatigue import most_loaded_section
+    from .control import make_law
+
     params = load_params(args)
+    law = None
+    if args.mode != "constant":
+        law = make_law(args.mode, t0=params.tension, amplitude=args.amplitude,
+                       omega=args.frequency, fraction=args.step_fraction,
+                       t_min=params.tension_min, t_max=params.tension_max)
     try:
-        records = simulate(params, args.duration, progress=sys.stderr.isatty())
+        records, stress = simulate(params, args.duration, progress=sys.stderr.isatty(), law=law)
         code = 0
     except SimulationError as err:
         print(f"error: {err}", file=sys.stderr)
-        records, code = err.records, 3
-    write_csv(args.out, records, params, args.every)
+        records, stress, code = err.records, np.zeros((0, params.nodes + 1)), 3
+    extra: dict[str, Any] = {"tension_law": args.mode}
+    if len(stress) > 8:
+        x = Beam.from_parameters(params).x
+        thickness = (params.outer_diameter - params.inner_diameter) / 2
+        k, res, _ = most_loaded_section(stress, float(records[-1, 0] - records[0, 0]),
+                                        thickness=thickness)
+        extra["fatigue"] = {"curve": res.curve, "section_x_m": float(x[k]),
+                            "thickness_m": thickness, "miner_damage": res.damage,
+                            "cycles": res.cycles, "max_range_pa": res.max_range,
+                            "life_years_at_this_sea": res.life_years}
+    write_csv(args.out, records, params, args.every, extra)
     if len(records):
         print(f"wrote {args.out} ({len(records[::args.every])} rows, {records[-1, 0]:.6g} s): "
               f"max |v(L)| = {np.abs(records[:, 2]).max():.4g} m, "
               f"max |u(L)| = {np.abs(records[:, 1]).max():.4g} m, "
               f"max total stress = {records[:, 5].max() / 1e6:.4g} MPa")
+    if "fatigue" in extra:
+        f = extra["fatigue"]
+        print(f"fatigue at the most loaded section, x = {f['section_x_m']:.4g} m ({f['curve']}): "
+              f"Miner damage {f['miner_damage']:.3g} over the run, life "
+              f"{f['life_years_at_this_sea']:.3g} years at this sea")
     return code
 
 
@@ -272,6 +275,11 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--duration", type=float, required=True, help="simulated time [s]")
     p.add_argument("--out", type=Path, required=True, help="CSV file to write")
     p.add_argument("--every", type=int, default=1, help="write every K-th step")
+    p.add_argument("--mode", choices=("constant", "harmonic", "feedback"), default="constant",
+                   help="tension law (T0 = the tension parameter)")
+    p.add_argument("--amplitude", type=float, default=0.0, help="harmonic S [N]")
+    p.add_argument("--frequency", type=float, default=6.0, help="harmonic omega [rad/s]")
+    p.add_argument("--step-fraction", type=float, default=0.05, help="feedback step, fraction of T0")
     p.set_defaults(func=cmd_simulate)
 
     p = sub.add_parser("plot", help="figures and statistics of a CSV or a rosbag2 bag")

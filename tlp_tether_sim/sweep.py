@@ -16,7 +16,7 @@ from typing import Any, Iterable, Sequence
 import numpy as np
 
 from .analysis.spectra import dominant_frequencies
-from .control import make_law, run_closed_loop
+from .control import make_law, run_law
 from .model import SimulationError, Stepper, load_preset
 
 #: Metrics of one run, with their units.
@@ -45,20 +45,13 @@ def run_task(task: dict[str, Any]) -> dict[str, Any]:
     stepper = Stepper(p)
     law_spec = task["law"]
     out: dict[str, Any] = {"label": task["label"], "seed": task["seed"], "status": "ok"}
+    law = None
+    if law_spec:
+        spec = dict(law_spec)
+        law = make_law(spec.pop("mode"), t0=spec.pop("t0", p.tension), t_min=p.tension_min,
+                       t_max=p.tension_max, **spec)
     try:
-        if law_spec:
-            spec = dict(law_spec)
-            mode = spec.pop("mode")
-            law = make_law(mode, t0=spec.pop("t0", p.tension), t_min=p.tension_min,
-                           t_max=p.tension_max, **spec)
-            steps = int(round(task["duration"] / p.time_step))
-            if mode == "feedback":  # closed loop, one update per control period
-                rec = run_closed_loop(stepper, law, task["duration"], task["control_period"])
-            else:  # open loop: the whole history at compiled speed, sampled every step
-                times = p.time_step * np.arange(steps)
-                rec = stepper.advance(np.array([law.tension(x, 0.0, 0.0) for x in times]))
-        else:
-            rec = stepper.advance(p.tension, steps=int(round(task["duration"] / p.time_step)))
+        rec, _ = run_law(stepper, law, task["duration"], control_period=task["control_period"])
     except SimulationError as err:
         out.update({k: math.nan for k in METRICS}, status=f"diverged: {err}")
         return out

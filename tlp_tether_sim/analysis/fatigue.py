@@ -85,3 +85,24 @@ def miner_damage(stress: np.ndarray, duration: float, *, thickness: float,
     counts = np.array([c[1] for c in cycles])
     damage = float(np.sum(counts / curve.cycles_to_failure(ranges, thickness)))
     return FatigueResult(curve.name, damage, duration, float(counts.sum()), float(ranges.max() * 1e6))
+
+
+def most_loaded_section(stress_history: np.ndarray, duration: float, *, thickness: float,
+                        x: np.ndarray | None = None,
+                        curve: SNCurve = DNV_D_CATHODIC) -> tuple[int, FatigueResult, np.ndarray]:
+    """Miner damage at every section of a (S, K) stress history [Pa]; the worst one.
+
+    Returns
+    -------
+    index : int
+        Section with the largest damage.
+    result : FatigueResult
+        Its damage and cycles.
+    damage : ndarray, shape (K,)
+        Damage of every section over ``duration``.
+    """
+    results = [miner_damage(stress_history[:, k], duration, thickness=thickness, curve=curve)
+               for k in range(stress_history.shape[1])]
+    damage = np.array([r.damage for r in results])
+    k = int(np.argmax(damage))
+    return k, results[k], damage

@@ -1,7 +1,7 @@
 """Tension laws of the paper's sec. 4.1: constant, harmonic (4.1.3) and feedback (4.1.2).
 
 Each law maps (time [s], transverse tip displacement v(L) [m], its rate [m/s]) to an end
-tension [N]. The controller node is a thin ROS layer over these; :func:`run_closed_loop` runs
+tension [N]. The controller node is a thin ROS layer over these; :func:`run_law` runs
 the same loop offline against the model.
 """
 
@@ -122,21 +122,60 @@ def make_law(mode: str, *, t0: float, amplitude: float = 0.0, omega: float = 0.0
     raise ValueError(f"mode = {mode!r}; allowed: {', '.join(MODES)}")
 
 
-def run_closed_loop(stepper, law: TensionLaw, duration: float, control_period: float) -> np.ndarray:
-    """Run ``stepper`` for ``duration`` [s], asking ``law`` for the tension every ``control_period`` [s].
+def run_law(stepper, law: TensionLaw | None, duration: float, *, control_period: float = 1.0,
+            chunk_steps: int = 2000, stress_history: bool = False, on_chunk=None
+            ) -> tuple[np.ndarray, np.ndarray | None]:
+    """Run ``stepper`` for ``duration`` [s] under a tension law.
 
-    The tension is held between updates (as a controller node publishing at 1/period does);
-    v_dot is the tip velocity of the model. Returns the records of :meth:`Stepper.advance`.
+    ``None`` holds ``stepper.params.tension``. A :class:`FeedbackTension` is asked once every
+    ``control_period`` [s] and held in between (as a controller node publishing at that rate
+    would), with v_dot the model's tip velocity; open-loop laws are sampled at every step and
+    run at compiled speed.
+
+    Returns
+    -------
+    records : ndarray, shape (S, 8)
+        Rows of :data:`tlp_tether_sim.model.RECORD_COLUMNS`.
+    stress : ndarray, shape (S, N + 1), or None
+        Total stress at every node after each step [Pa], when ``stress_history``.
+
+    Raises
+    ------
+    SimulationError
+        On divergence; its ``records`` hold every row computed before.
     """
-    dt = stepper.params.time_step
-    per = max(1, int(round(control_period / dt)))
+    from ..model import SimulationError
+
+    p = stepper.params
+    dt = p.time_step
     total = int(round(duration / dt))
-    rows = []
+    feedback = isinstance(law, FeedbackTension)
+    if feedback:
+        chunk_steps = max(1, int(round(control_period / dt)))
+    rows, stresses = [], []
     done = 0
     while done < total:
-        n = min(per, total - done)
-        tip = stepper.tip
-        rows.append(stepper.advance(law.tension(stepper.time, tip.transverse,
-                                                tip.transverse_velocity), steps=n))
+        n = min(chunk_steps, total - done)
+        if law is None:
+            tensions = np.full(n, p.tension)
+        elif feedback:
+            tip = stepper.tip
+            tensions = np.full(n, law.tension(stepper.time, tip.transverse, tip.transverse_velocity))
+        else:
+            times = stepper.time + dt * np.arange(n)
+            tensions = np.array([law.tension(t, 0.0, 0.0) for t in times])
+        hist = np.zeros((n, p.nodes + 1)) if stress_history else None
+        try:
+            rows.append(stepper.advance(tensions, stress_history=hist))
+        except SimulationError as err:
+            rows.append(err.records)
+            failure = SimulationError(f"{err}; {sum(len(r) for r in rows)} steps kept")
+            failure.records = np.concatenate(rows)
+            raise failure from err
+        stresses.append(hist)
         done += n
-    return np.concatenate(rows)
+        if on_chunk is not None:
+            on_chunk(n)
+    records = np.concatenate(rows) if rows else np.zeros((0, 8))
+    stress = np.concatenate(stresses) if stress_history and stresses else None
+    return records, stress

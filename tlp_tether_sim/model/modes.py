@@ -5,7 +5,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.linalg import eigh
+from scipy.linalg import eig, eigh
 
 from .banded import band_to_dense
 from .beam import Beam
@@ -55,18 +55,27 @@ def natural_frequencies(beam: Beam, tension: float) -> Modes:
     """Frequencies of small vibrations about the straight static equilibrium under ``tension`` [N].
 
     About the straight state (v = 0) the axial and transverse motions decouple, so each is a
-    symmetric generalized eigenproblem K phi = omega^2 M phi.
+    generalized eigenproblem K phi = omega^2 M phi: symmetric for a dead load, general for a
+    follower load (NaN marks a flutter or divergence instability).
     """
     q0 = static_equilibrium(beam, tension)
     k = band_to_dense(tangent_band(beam, q0, tension))
     m = mass_matrix(beam)
     iu, iv = np.arange(0, 2 * beam.nodes, 2), np.arange(1, 2 * beam.nodes, 2)
+    follower = beam.params.tension_direction == "follower"
     out = []
     for idx in (iv, iu):
-        kk = k[np.ix_(idx, idx)]
-        kk = 0.5 * (kk + kk.T)  # the follower term is the only asymmetric part
-        lam, vec = eigh(kk, m[np.ix_(idx, idx)])
-        with np.errstate(invalid="ignore"):
-            f = np.where(lam > 0, np.sqrt(np.abs(lam)) / (2 * np.pi), np.nan)
+        kk, mm = k[np.ix_(idx, idx)], m[np.ix_(idx, idx)]
+        if follower and idx is iv:
+            # a follower load is not conservative: K is not symmetric, use the general problem
+            lam, vec = eig(kk, mm)
+            order = np.argsort(lam.real)
+            lam, vec = lam[order], vec[:, order].real
+            stable = (np.abs(lam.imag) <= 1e-9 * np.abs(lam.real).max()) & (lam.real > 0)
+            f = np.where(stable, np.sqrt(np.abs(lam.real)) / (2 * np.pi), np.nan)
+        else:
+            lam, vec = eigh(kk, mm)
+            with np.errstate(invalid="ignore"):
+                f = np.where(lam > 0, np.sqrt(np.abs(lam)) / (2 * np.pi), np.nan)
         out.append((f, vec))
     return Modes(q0, out[0][0], out[1][0], out[0][1], out[1][1])

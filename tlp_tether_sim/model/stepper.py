@@ -184,8 +184,9 @@ def gen_alpha_step(q, qd, qdd, t, dt, tension, follower, n, h, ea, ei, k0, mass,
 def run_steps(tensions, q, qd, qdd, t0, dt, follower, n, h, ea, ei, k0, mass, rotary, load,
               drag, inertia, added, omega, phase, amplitude, hor, ver, alpha_m, alpha_f, beta,
               gamma, tol, max_iter, max_disp, e, outer_diameter, ghost_ratio, work, nwork, band,
-              profile, record):
-    """Run len(tensions) steps, writing one row of RECORD_COLUMNS per step into ``record``.
+              profile, record, totals):
+    """Run len(tensions) steps, writing one row of RECORD_COLUMNS per step into ``record``
+    and, when ``totals`` has rows, the total stress at every node (S, N + 1) into it.
 
     Returns (steps done, total Newton iterations, code of the failing step or 0).
     """
@@ -211,6 +212,8 @@ def run_steps(tensions, q, qd, qdd, t0, dt, follower, n, h, ea, ei, k0, mass, ro
         record[s, 3] = amax
         record[s, 4] = profile[1].max()
         record[s, 5] = profile[2].max()
+        if totals.shape[0] > 0:
+            totals[s, :] = profile[2]
         record[s, 6] = tensions[s]
         record[s, 7] = elevation_at(t + dt, omega, phase, amplitude)
     return tensions.shape[0], iters, 0
@@ -357,7 +360,8 @@ class Stepper:
     def _tolerance(self) -> tuple[float, int, float]:
         return 1e-10 * self.params.length, 30, self.params.length
 
-    def advance(self, tensions: np.ndarray | float, steps: int | None = None) -> np.ndarray:
+    def advance(self, tensions: np.ndarray | float, steps: int | None = None, *,
+                stress_history: np.ndarray | None = None) -> np.ndarray:
         """Run several steps at compiled speed.
 
         Parameters
@@ -366,6 +370,9 @@ class Stepper:
             End tension for each step [N] (or one value for ``steps`` steps).
         steps : int, optional
             Number of steps when ``tensions`` is a single value.
+        stress_history : ndarray, shape (S, N + 1), optional
+            Filled with the total stress at every node after each step [Pa] (for fatigue at
+            the most loaded section).
 
         Returns
         -------
@@ -385,6 +392,12 @@ class Stepper:
             raise ValueError("tensions must be finite [N]")
         record = np.zeros((tensions.shape[0], len(RECORD_COLUMNS)))
         p, b = self.params, self.beam
+        if stress_history is None:
+            totals = np.zeros((0, p.nodes + 1))
+        elif stress_history.shape != (tensions.shape[0], p.nodes + 1):
+            raise ValueError(f"stress_history must have shape {(tensions.shape[0], p.nodes + 1)}")
+        else:
+            totals = stress_history
         am, af, beta, gamma = self._alpha
         tol, max_iter, max_disp = self._tolerance()
         done, iters, code = run_steps(
@@ -394,7 +407,7 @@ class Stepper:
             b.added, self.waves.omega, self.waves.phase, self.waves.amplitude, self._hor,
             self._ver, am, af, beta, gamma, tol, max_iter, max_disp, p.youngs_modulus,
             p.outer_diameter, b.ghost_ratio, self._work, self._nwork, self._band, self._profile,
-            record)
+            record, totals)
         self.steps += done
         self.iterations += iters
         self.time = self.params.time_step * self.steps if done else self.time
