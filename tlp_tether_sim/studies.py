@@ -21,6 +21,10 @@ from .model import TONNE_FORCE, Beam, load_preset, natural_frequencies
 from .sweep import METRICS, aggregate, make_task, run_tasks
 
 MPA = 1e6
+# report columns: (metric, heading, scale)
+MAX_STRESS = ("max_total_stress", "max stress [MPa]", MPA)
+MAX_U = ("max_abs_axial_displacement", "max |u(L)| [m]", 1)
+MAX_V = ("max_abs_transverse_displacement", "max |v(L)| [m]", 1)
 
 
 @dataclass
@@ -90,9 +94,7 @@ def _lab_tension() -> Study:
     return Study(
         "lab_tension", "Lab beam, end tension 0B..100B (Table 3, Figs 4-6)", "lab_beam", 60.0,
         "tension [B]", cases,
-        [("max_total_stress", "max stress [MPa]", MPA),
-         ("max_abs_axial_displacement", "max |u(L)| [m]", 1),
-         ("max_abs_transverse_displacement", "max |v(L)| [m]", 1)],
+        [MAX_STRESS, MAX_U, MAX_V],
         [("transverse displacement decreases as the tension increases",
           lambda a: _decreasing(a, labels, "max_abs_transverse_displacement")),
          ("maximum stress falls, then rises with tension (minimum near 25B-30B)",
@@ -115,9 +117,7 @@ def _tether_hs() -> Study:
     return Study(
         "tether_hs", "260 m tether, Hs = 9..20 m at 1562.5 t (Table 6, Figs 7-9)", "tether",
         2000.0, "Hs [m]", cases,
-        [("max_total_stress", "max stress [MPa]", MPA),
-         ("max_abs_transverse_displacement", "max |v(L)| [m]", 1),
-         ("max_abs_axial_displacement", "max |u(L)| [m]", 1)],
+        [MAX_STRESS, MAX_V, MAX_U],
         [("transverse amplitude increases with Hs",
           lambda a: _increasing(a, labels, "max_abs_transverse_displacement")),
          ("axial response almost the same for all Hs",
@@ -136,8 +136,7 @@ def _tether_tension() -> Study:
         "tether_tension", "260 m tether, tension 0..4687.5 t at Hs = 15 m (Table 7, Figs 10-15)",
         "tether", 2000.0, "tension [t]", cases,
         [("max_bending_stress", "max bending stress [MPa]", MPA),
-         ("max_total_stress", "max total stress [MPa]", MPA),
-         ("max_abs_transverse_displacement", "max |v(L)| [m]", 1),
+         ("max_total_stress", "max total stress [MPa]", MPA), MAX_V,
          ("transverse_peak_frequency", "transverse PSD peak [Hz]", 1),
          ("first_transverse_mode", "1st transverse mode [Hz]", 1),
          ("axial_peak_frequency", "axial PSD peak [Hz]", 1)],
@@ -164,9 +163,7 @@ def _feedback() -> Study:
     return Study(
         "feedback", "Feedback vs constant tension, T0 = 1252.5 t, Hs = 15 m (sec. 4.1.2, Figs 16-17)",
         "tether", 2000.0, "law", cases,
-        [("max_abs_transverse_displacement", "max |v(L)| [m]", 1),
-         ("max_abs_axial_displacement", "max |u(L)| [m]", 1),
-         ("max_tension", "max tension [N]", 1), ("max_total_stress", "max stress [MPa]", MPA)],
+        [MAX_V, MAX_U, ("max_tension", "max tension [N]", 1), MAX_STRESS],
         [("varying the tension lowers the maximum transverse displacement",
           lambda a: _decreasing(a, labels, "max_abs_transverse_displacement")),
          ("...at the price of a larger axial displacement",
@@ -184,9 +181,7 @@ def _harmonic() -> Study:
     return Study(
         "harmonic", "Harmonic tension T0 - S cos(wt), w = 6..15 rad/s, Hs = 15 m (sec. 4.1.3, Figs 18-19)",
         "tether", 2000.0, "omega [rad/s]", cases,
-        [("max_abs_axial_displacement", "max |u(L)| [m]", 1),
-         ("rms_axial_displacement", "RMS u(L) [m]", 1),
-         ("max_abs_transverse_displacement", "max |v(L)| [m]", 1),
+        [MAX_U, ("rms_axial_displacement", "RMS u(L) [m]", 1), MAX_V,
          ("rms_transverse_displacement", "RMS v(L) [m]", 1)],
         [("the transverse response is about the same for all w",
           lambda a: _nearly_constant(a, labels, "max_abs_transverse_displacement", 0.10)),
