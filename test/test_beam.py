@@ -75,7 +75,7 @@ def test_tensioned_string_limit():
     modes = natural_frequencies(Beam.from_parameters(p), p.tension)
     c = math.sqrt(p.tension / p.mass_per_length)
     exact = np.array([(2 * n - 1) / (4 * p.length) * c for n in (1, 2, 3)])
-    assert np.allclose(modes.transverse_hz[:3], exact, rtol=2e-3)
+    assert np.allclose(modes.transverse_hz[:3], exact, rtol=1e-4)
 
 
 @pytest.mark.parametrize("rotary", [False, True])
@@ -86,7 +86,7 @@ def test_cantilever_limit(rotary):
     bl = np.array([1.87510407, 4.69409113, 7.85475744])
     exact = bl**2 / (2 * math.pi * p.length**2) * math.sqrt(p.bending_stiffness / p.mass_per_length)
     # rotary inertia of this slender rod (r/L = 5e-4) shifts them by < 1e-4
-    assert np.allclose(modes.transverse_hz[:3], exact, rtol=1e-3)
+    assert np.allclose(modes.transverse_hz[:3], exact, rtol=5e-4)
 
 
 def test_axial_fixed_free_rod_with_tip_mass():

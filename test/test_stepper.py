@@ -38,7 +38,7 @@ def test_energy_is_conserved_with_loads_and_damping_off():
         energies.append(s.energy())
     drift = np.max(np.abs(np.array(energies) - e0)) / vib
     assert vib > 0
-    assert drift < 2e-3
+    assert drift < 1e-5  # measured 3e-7 (midpoint-like scheme, bounded oscillation)
 
 
 def test_numerical_damping_only_removes_energy():
