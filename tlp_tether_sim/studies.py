@@ -57,16 +57,22 @@ def _mean(agg: dict, labels: list[str], metric: str) -> np.ndarray:
     return np.array([agg[lab][metric]["mean"] for lab in labels])
 
 
+def _chain(y: np.ndarray) -> str:
+    """``1 > 0.5 < 0.7``: the values with the relation of each neighbouring pair."""
+    out = f"{y[0]:.4g}"
+    for a, b in zip(y[:-1], y[1:]):
+        out += f" {'>' if b < a else '<' if b > a else '='} {b:.4g}"
+    return out
+
+
 def _decreasing(agg, labels, metric) -> tuple[bool, str]:
     y = _mean(agg, labels, metric)
-    ok = bool(np.all(np.diff(y) < 0))
-    return ok, f"{metric}: " + " > ".join(f"{v:.4g}" for v in y)
+    return bool(np.all(np.diff(y) < 0)), f"{metric}: {_chain(y)}"
 
 
 def _increasing(agg, labels, metric) -> tuple[bool, str]:
     y = _mean(agg, labels, metric)
-    ok = bool(np.all(np.diff(y) > 0))
-    return ok, f"{metric}: " + " < ".join(f"{v:.4g}" for v in y)
+    return bool(np.all(np.diff(y) > 0)), f"{metric}: {_chain(y)}"
 
 
 def _falls_then_rises(agg, labels, metric) -> tuple[bool, str]:
@@ -101,10 +107,7 @@ def _lab_tension() -> Study:
           lambda a: _falls_then_rises(a, labels, "max_total_stress")),
          ("axial displacement: geometric at low tension, elongation at high tension "
           "(mean u(L) changes sign from negative to positive)",
-          lambda a: (bool(_mean(a, labels, "mean_axial_displacement")[0] < 0 <
-                          _mean(a, labels, "mean_axial_displacement")[-1]),
-                     "mean u(L): " + ", ".join(f"{x:.3g}" for x in
-                                               _mean(a, labels, "mean_axial_displacement"))))],
+          lambda a: _negative_then_positive(a, labels))],
         note=f"B = buoyancy of the submerged beam = {b:.4g} N.")
 
 
@@ -148,11 +151,26 @@ def _tether_tension() -> Study:
          ("higher tension, higher transverse natural frequencies (linear modes about the "
           "static state)", lambda a: _increasing(a, labels, "first_transverse_mode")),
          ("transverse displacement falls as tension rises from zero",
-          lambda a: _decreasing(a, labels[:3], "max_abs_transverse_displacement"))],
+          lambda a: _decreasing(a, labels[:3], "max_abs_transverse_displacement")),
+         ("at zero tension the axial displacement is negative (geometric), under tension "
+          "positive (elongation)", lambda a: _sign_change(a, labels))],
         note="The tether is buoyant (net buoyancy ~857 N/m), so even at zero end tension it is "
              "in tension along its length; PSD-peak trend read from 1562.5 t up. The dominant "
              "transverse PSD peak is the wave-forced one; the natural frequencies are listed "
              "from the linear modes.")
+
+
+def _sign_change(agg, labels) -> tuple[bool, str]:
+    """Mean u(L) negative in the first case, positive in all others."""
+    u = _mean(agg, labels, "mean_axial_displacement")
+    return bool(u[0] < 0 < u[1:].min()), "mean u(L): " + ", ".join(f"{x:.3g}" for x in u)
+
+
+def _negative_then_positive(agg, labels) -> tuple[bool, str]:
+    """Mean u(L) negative at the lowest tension, positive at the highest, rising in between."""
+    u = _mean(agg, labels, "mean_axial_displacement")
+    ok = bool(u[0] < 0 < u[-1] and np.all(np.diff(u) > 0))
+    return ok, "mean u(L): " + _chain(u)
 
 
 def _feedback() -> Study:
