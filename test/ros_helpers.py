@@ -20,6 +20,11 @@ def ros_context():
     try:
         yield context, executor
     finally:
+        # destroy the nodes: a node left alive keeps its DDS readers, and later tests' traffic
+        # would still be delivered to them
+        for node in executor.get_nodes():
+            executor.remove_node(node)
+            node.destroy_node()
         executor.shutdown()
         rclpy.try_shutdown(context=context)
 

@@ -122,14 +122,17 @@ def test_closed_loop_over_ros_on_sim_time():
         with ros_context() as (ctx, ex):
             sim = Simulator(context=ctx, parameter_overrides=[
                 Parameter("real_time_factor", value=40.0), Parameter("publish_clock", value=True),
-                Parameter("tension", value=T0), Parameter("wave_seed", value=3)])
+                Parameter("tension", value=T0), Parameter("wave_seed", value=3),
+                # a deep publisher queue (QoS override parameter): the probe misses no peak
+                Parameter("qos_overrides./tip_displacement.publisher.depth", value=100000)])
             ctl = _controller(ctx, mode=mode, tension=T0, use_sim_time=True)
             for n in (sim, ctl):
                 ex.add_node(n)
             peak = [0.0]
             probe = Probe(ctx, {})
             probe.create_subscription(Vector3Stamped, "tip_displacement",
-                                      lambda m: peak.__setitem__(0, max(peak[0], abs(m.vector.x))), 100)
+                                      lambda m: peak.__setitem__(0, max(peak[0], abs(m.vector.x))),
+                                      100000)
             ex.add_node(probe)
             assert spin_until(ex, lambda: sim.stepper.time >= duration, duration / 40.0 * 4 + 30)
             results[mode] = (peak[0], sim.stepper.tension)

@@ -144,8 +144,10 @@ def test_refused_parameter_change_keeps_the_old_value():
         results = sim.set_parameters([Parameter("tension", value=1.0e12)])
         assert not results[0].successful and "tension" in results[0].reason
         assert sim.tension_now == sim.params.tension
-        # a live change that is safe takes effect
-        results = sim.set_parameters([Parameter("significant_wave_height", value=9.0)])
+        results = sim.set_parameters([Parameter("significant_wave_height", value="high")])
+        assert not results[0].successful and "significant_wave_height" in results[0].reason
+        # a live change that is safe takes effect (an integer is a number too)
+        results = sim.set_parameters([Parameter("significant_wave_height", value=9)])
         assert results[0].successful
         assert sim.stepper.params.significant_wave_height == 9.0
         assert sim.stepper.waves.significant_wave_height == 9.0
@@ -216,3 +218,19 @@ def test_pacing_tracks_wall_clock(factor):
         # a shared machine: 10 % of the elapsed time plus a few ticks
         assert sim_elapsed == pytest.approx(factor * (wall - start_wall), rel=0.1, abs=0.1)
         assert sim.overruns == 0 or sim._achieved > 0
+
+
+def test_qos_is_overridable_by_parameters():
+    from rclpy.qos import ReliabilityPolicy
+
+    with ros_context() as (ctx, ex):
+        sim = make_sim(ctx, **{
+            "qos_overrides./tip_displacement.publisher.reliability": "best_effort",
+            "qos_overrides./tip_displacement.publisher.depth": 123,
+            "qos_overrides./tension_command.subscription.depth": 7})
+        ex.add_node(sim)
+        assert sim.pub_tip.qos_profile.reliability == ReliabilityPolicy.BEST_EFFORT
+        assert sim.pub_tip.qos_profile.depth == 123
+        assert sim.pub_tension.qos_profile.reliability == ReliabilityPolicy.RELIABLE
+        sub = next(s for s in sim.subscriptions if s.topic_name == "/tension_command")
+        assert sub.qos_profile.depth == 7

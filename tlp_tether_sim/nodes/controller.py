@@ -12,6 +12,7 @@ from typing import Any
 
 from geometry_msgs.msg import Vector3Stamped
 from rcl_interfaces.msg import FloatingPointRange, ParameterDescriptor, SetParametersResult
+from rclpy.exceptions import ParameterException
 from rclpy.node import Node
 from rclpy.parameter import Parameter
 from rclpy.qos import QoSProfile
@@ -70,10 +71,11 @@ class Controller(Node):
         self._v = 0.0
         self._v_dot = 0.0
         self._last: tuple[float, float] | None = None
-        qos = QoSProfile(depth=10)
+        # one profile per entity: rclpy writes the QoS overrides into the profile it is given
+        qos = lambda: QoSProfile(depth=10)  # noqa: E731
         over = QoSOverridingOptions.with_default_policies()
-        self.pub = self.create_publisher(Float64, "tension_command", qos, qos_overriding_options=over)
-        self.create_subscription(Vector3Stamped, "tip_displacement", self._on_tip, qos,
+        self.pub = self.create_publisher(Float64, "tension_command", qos(), qos_overriding_options=over)
+        self.create_subscription(Vector3Stamped, "tip_displacement", self._on_tip, qos(),
                                  qos_overriding_options=over)
         self.add_on_set_parameters_callback(self._validate)
         self.add_post_set_parameters_callback(lambda params: setattr(self, "law", self._build_law()))
@@ -122,7 +124,7 @@ class Controller(Node):
 
 def main(args: list[str] | None = None) -> int:
     """Entry point of ``ros2 run tlp_tether_sim controller``."""
-    return spin_node(Controller, args, name="controller", errors=(ParameterError, FileNotFoundError, ValueError))
+    return spin_node(Controller, args, name="controller", errors=(ParameterError, ParameterException, FileNotFoundError, ValueError))
 
 
 if __name__ == "__main__":

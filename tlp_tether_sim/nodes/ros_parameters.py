@@ -15,7 +15,10 @@ def descriptor(spec: Spec, *, read_only: bool | None = None) -> ParameterDescrip
     """ROS descriptor of a :class:`Spec`: description with unit and range, read-only unless live."""
     d = ParameterDescriptor(
         description=f"{spec.description} [{spec.unit}]; allowed {spec.range_text()}",
-        read_only=(not spec.live) if read_only is None else read_only)
+        read_only=(not spec.live) if read_only is None else read_only,
+        # so that `-p significant_wave_height:=9` (an integer) works: the node's own check
+        # converts numbers and refuses anything else with the reason
+        dynamic_typing=spec.kind is float)
     if spec.kind is float and (math.isfinite(spec.low) or math.isfinite(spec.high)):
         d.floating_point_range = [FloatingPointRange(
             from_value=float(spec.low) if math.isfinite(spec.low) else -1.0e308,

@@ -20,6 +20,7 @@ from geometry_msgs.msg import PoseStamped, Vector3Stamped
 from nav_msgs.msg import Path
 from rcl_interfaces.msg import FloatingPointRange, ParameterDescriptor, SetParametersResult
 from rclpy.clock import Clock, ClockType
+from rclpy.exceptions import ParameterException
 from rclpy.node import Node
 from rclpy.parameter import Parameter
 from rclpy.qos import QoSProfile
@@ -86,9 +87,10 @@ class Simulator(Node):
         self.overruns = 0
         self._failed_reported = False
 
-        qos = QoSProfile(depth=10)
+        # one profile per entity: rclpy writes the QoS overrides into the profile it is given
+        qos = lambda: QoSProfile(depth=10)  # noqa: E731
         over = QoSOverridingOptions.with_default_policies()
-        pub = lambda t, n: self.create_publisher(t, n, qos, qos_overriding_options=over)  # noqa: E731
+        pub = lambda t, n: self.create_publisher(t, n, qos(), qos_overriding_options=over)  # noqa: E731
         self.pub_tip = pub(Vector3Stamped, "tip_displacement")
         self.pub_total = pub(Float64, "stress/total")
         self.pub_bending = pub(Float64, "stress/bending")
@@ -99,7 +101,7 @@ class Simulator(Node):
         self.pub_diag = self.create_publisher(DiagnosticArray, "/diagnostics", 10)
         self.pub_clock = (self.create_publisher(ClockMsg, "/clock", 10)
                           if self.get_parameter("publish_clock").value else None)
-        self.create_subscription(Float64, "tension_command", self._on_command, qos,
+        self.create_subscription(Float64, "tension_command", self._on_command, qos(),
                                  qos_overriding_options=over)
         self.create_service(Trigger, "reset", self._on_reset)
         self.create_service(SetBool, "pause", self._on_pause)
@@ -305,7 +307,7 @@ class Simulator(Node):
 
 def main(args: list[str] | None = None) -> int:
     """Entry point of ``ros2 run tlp_tether_sim simulator``."""
-    return spin_node(Simulator, args, name="simulator", errors=(ParameterError, FileNotFoundError))
+    return spin_node(Simulator, args, name="simulator", errors=(ParameterError, ParameterException, FileNotFoundError))
 
 
 if __name__ == "__main__":
