@@ -408,9 +408,10 @@ class Stepper:
             self._ver, am, af, beta, gamma, tol, max_iter, max_disp, p.youngs_modulus,
             p.outer_diameter, b.ghost_ratio, self._work, self._nwork, self._band, self._profile,
             record, totals)
+        t_start = self.time
         self.steps += done
         self.iterations += iters
-        self.time = self.params.time_step * self.steps if done else self.time
+        self.time = t_start + done * p.time_step
         if done:
             self.tension = float(tensions[done - 1])
         if code < 0:
@@ -449,7 +450,7 @@ class Stepper:
             raise SimulationError(f"{self.message} at t = {self.time:.6g} s")
         self.steps += 1
         self.iterations += code
-        self.time = p.time_step * self.steps
+        self.time += p.time_step
 
     def _check_running(self) -> None:
         if self.status != "running":

@@ -85,7 +85,6 @@ class Simulator(Node):
         self.paused = False
         self.refused_commands = 0
         self.overruns = 0
-        self._failed_reported = False
 
         # one profile per entity: rclpy writes the QoS overrides into the profile it is given
         qos = lambda: QoSProfile(depth=10)  # noqa: E731
