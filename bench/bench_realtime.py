@@ -131,6 +131,22 @@ def moordyn_rtf(p: TetherParameters, duration: float, waves: bool) -> float:
     return duration / wall
 
 
+def static_cross_check(p: TetherParameters) -> tuple[float, float]:
+    """Static tip stretch [m]: ours, and MoorDyn's equilibrium (its initial-condition solve)."""
+    import moordyn
+
+    from tlp_tether_sim.model import Beam, static_equilibrium
+
+    ours_u = float(static_equilibrium(Beam.from_parameters(p), p.tension)[-2])
+    with tempfile.TemporaryDirectory() as tmp, _quiet():
+        system = moordyn.Create(str(moordyn_input(p, Path(tmp), waves=False)))
+        moordyn.Init(system, [], [])
+        z_top = moordyn.GetPointPos(moordyn.GetPoint(system, 2))[2]
+        moordyn.Close(system)
+    z_anchor = -p.water_depth + p.anchor_height
+    return ours_u, z_top - z_anchor - p.length
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -162,6 +178,12 @@ def main() -> None:
         print(f"{name + ' N=' + str(n):<15}{rtf:8.0f}{text}{ratio}{target:7.0f}x {ok:>6} "
               f"{vmax:.3f}, {smax / 1e6:.1f}", flush=True)
     print("RTF = simulated time / wall time; both codes in this process, one after the other.")
+    try:
+        ours_u, md_u = static_cross_check(load_preset("tether"))
+        print(f"cross-check, static tip stretch of the tether at 1562.5 t: ours {ours_u:.5f} m, "
+              f"MoorDyn {md_u:.5f} m")
+    except ImportError:
+        pass
     print(f"(ours over {args.duration:g} s of the tether, {min(args.duration, 200.0):g} s of the lab beam;"
           " MoorDyn over 200/40/20/2 s x --baseline-scale; nan = MoorDyn stopped on NaN)")
 
