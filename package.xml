@@ -29,8 +29,8 @@
   <exec_depend>python3-yaml</exec_depend>
   <exec_depend>python3-tqdm</exec_depend>
   <exec_depend>python3-matplotlib</exec_depend>
-  <exec_depend>python3-rosbags</exec_depend>
-  <exec_depend>python3-rainflow</exec_depend>
+  <!-- rosbags (recorder, reading bags) and rainflow (fatigue) have no rosdep keys:
+       pip install -r requirements.txt installs them -->
 
   <test_depend>python3-pytest</test_depend>
 
