@@ -126,10 +126,10 @@ def gen_alpha_step(q, qd, qdd, t, dt, tension, follower, n, h, ea, ei, k0, mass,
                    tol, max_iter, max_disp, work, nwork, band):
     """Advance (q, qd, qdd) from t to t + dt in place. Returns iterations used, or a code < 0.
 
-    ``work`` is (6, 2N) scratch, ``nwork`` (7, max(N, P)) scratch, ``band`` (2N, 9).
+    ``work`` is (5, 2N) scratch, ``nwork`` (7, max(N, P)) scratch, ``band`` (2N, 9).
     """
     dof = 2 * n
-    a_new, qa, va, aa, res = work[0], work[2], work[3], work[4], work[5]
+    a_new, qa, va, aa, res = work[0], work[1], work[2], work[3], work[4]
     w_y, w_x, dw_y, dw_x = nwork[0, :n], nwork[1, :n], nwork[2, :n], nwork[3, :n]
     w_rel = nwork[4, :n]
     p_count = omega.shape[0]
@@ -264,7 +264,7 @@ class Stepper:
         self.beam = Beam.from_parameters(params)
         self._alpha = generalized_alpha_coefficients(params.rho_infinity)
         n = params.nodes
-        self._work = np.zeros((6, 2 * n))
+        self._work = np.zeros((5, 2 * n))
         self._nwork = np.zeros((7, max(n, params.wave_components)))
         self._band = np.zeros((2 * n, 2 * HALF_BANDWIDTH + 1))
         self._profile = np.zeros((3, n + 1))
