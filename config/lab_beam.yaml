@@ -16,6 +16,7 @@
     tip_mass: 0.048               # kg
     rotary_inertia: true
     tension_direction: vertical
+    structural_damping_ratio: 0.0 # the paper: "structural damping is not used"
     yield_stress: 9.65e7          # Pa
     water_depth: 1.05             # m (the top 0.22 m stands in air)
     anchor_height: 0.0            # m

@@ -17,6 +17,7 @@
     tip_mass: 20000.0             # kg
     rotary_inertia: true
     tension_direction: vertical
+    structural_damping_ratio: 0.0 # the paper: "structural damping is not used"
     yield_stress: 3.58e8          # Pa, Table 5
     # Table 4: water depth 325 m, top attachment 55 m below the mean water line. With a 260 m
     # tether the anchor stands 325 - 55 - 260 = 10 m above the sea bed (foundation template).

@@ -178,3 +178,44 @@ def test_outputs_shapes_and_units():
     z, v = s.shape()
     assert z[0] == 0.0 and v[0] == 0.0 and z[-1] == pytest.approx(p.length, rel=1e-2)
     assert math.isfinite(s.wave_elevation)
+
+
+def test_structural_damping_decays_the_axial_mode_at_the_stated_ratio():
+    # a tension step rings the first axial mode; with zeta = 2 % its envelope decays as
+    # exp(-zeta omega t); no numerical damping (rho_inf = 1), calm water, small step
+    zeta = 0.02
+    p = load_preset("tether", significant_wave_height=0.0, nodes=40, time_step=0.002,
+                    rho_infinity=1.0, structural_damping_ratio=zeta)
+    s = Stepper(p)
+    modes = natural_frequencies(s.beam, 1.1 * p.tension)
+    u_static = modes.static[-2]
+    rec = s.advance(1.1 * p.tension, steps=int(4.0 / p.time_step))
+    t, du = rec[:, 0], rec[:, 1] - u_static
+    omega = 2 * math.pi * modes.axial_hz[0]
+    period = 2 * math.pi / omega
+    # peaks of |u - u_static| per period, fitted by a line in log
+    edges = np.arange(0.0, t[-1] - period, period)
+    peaks = np.array([np.abs(du[(t >= a) & (t < a + period)]).max() for a in edges])
+    rate = -np.polyfit(edges, np.log(peaks), 1)[0]
+    assert rate / omega == pytest.approx(zeta, rel=0.15)
+    # and without damping the envelope holds
+    p0 = p.replace(structural_damping_ratio=0.0)
+    rec0 = Stepper(p0).advance(1.1 * p0.tension, steps=int(4.0 / p0.time_step))
+    du0 = np.abs(rec0[:, 1] - u_static)
+    assert du0[-int(period / p.time_step):].max() > 0.9 * du0[:int(period / p.time_step)].max()
+
+
+def test_damping_force_is_beta_times_stiffness_times_velocity():
+    from tlp_tether_sim.model.banded import band_to_dense
+    from tlp_tether_sim.model.beam import add_damping_force, add_tangent
+
+    p = load_preset("tether", nodes=6)
+    b = Stepper(p).beam
+    q = np.zeros(12)  # about the undeformed state the material tangent is the whole tangent
+    qd = np.random.default_rng(3).normal(size=12)
+    band = np.zeros((12, 9))
+    add_tangent(q, 6, b.h, p.axial_stiffness, p.bending_stiffness, b.base_stiffness, 1.0, band)
+    out = np.zeros(12)
+    add_damping_force(q, qd, 6, b.h, p.axial_stiffness, p.bending_stiffness, b.base_stiffness,
+                      0.01, out)
+    assert np.allclose(out, 0.01 * band_to_dense(band) @ qd, rtol=1e-12, atol=1e-6)

@@ -71,6 +71,10 @@ class Beam:
         Morison coefficients times the wet length ([kg/m], [kg], [kg]).
     base_stiffness : float
         Stiffness of the anchor spring and end bending term acting on v_1 [N/m].
+    damping : float
+        Kelvin-Voigt time constant beta [s]: stresses E (eps + beta eps_t), so each mode gets
+        the damping ratio beta omega / 2; set from ``structural_damping_ratio`` at the first
+        axial mode.
     ghost_ratio : float
         r in v_{-1} = r v_1.
     """
@@ -89,6 +93,7 @@ class Beam:
     added: np.ndarray
     base_stiffness: float
     ghost_ratio: float
+    damping: float = 0.0
 
     @classmethod
     def from_parameters(cls, p: TetherParameters) -> "Beam":
@@ -125,8 +130,9 @@ class Beam:
             r = (k * h - 2.0 * ei) / (k * h + 2.0 * ei)
             k0 = ei * (1.0 + r) ** 2 / (2.0 * h**3) + k * (1.0 - r) ** 2 / (4.0 * h**2)
         rotary = p.density * p.second_moment / h if p.rotary_inertia else 0.0
+        beta = 2.0 * p.structural_damping_ratio / first_axial_omega(p) if p.structural_damping_ratio else 0.0
         return cls(p, n, h, x, mass, rotary, load, wet, wet_height, cd * wet, cm * wet, ca * wet,
-                   k0, r)
+                   k0, r, beta)
 
     # ---- energies (numpy, for checks) ----------------------------------------------------
     def strain_energy(self, q: np.ndarray) -> float:
@@ -144,6 +150,21 @@ class Beam:
         """Kinetic energy of the tether and tip mass, rotary inertia included [J]."""
         _, vd = _with_anchor(qd)
         return float(0.5 * np.sum(self.mass * qd**2) + 0.5 * self.rotary * np.sum(np.diff(vd) ** 2))
+
+
+def first_axial_omega(p: TetherParameters) -> float:
+    """First axial natural frequency of the fixed-free rod with tip mass [rad/s].
+
+    beta tan(beta) = m L / M_p, omega = beta sqrt(EA / m) / L (beta = pi/2 without tip mass).
+    """
+    from scipy.optimize import brentq
+
+    ratio = p.mass_per_length * p.length / p.tip_mass if p.tip_mass > 0 else math.inf
+    if math.isinf(ratio):
+        b = math.pi / 2.0
+    else:
+        b = brentq(lambda x: x * math.tan(x) - ratio, 1e-12, math.pi / 2.0 - 1e-12)
+    return b * math.sqrt(p.axial_stiffness / p.mass_per_length) / p.length
 
 
 def _with_anchor(q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -193,6 +214,31 @@ def internal_force(q: np.ndarray, n: int, h: float, ea: float, ei: float, k0: fl
         out[2 * i - 1] -= 2.0 * moment
         out[2 * i + 1] += moment
     out[1] += k0 * q[1]
+
+
+@njit(cache=True)
+def add_damping_force(q: np.ndarray, qd: np.ndarray, n: int, h: float, ea: float, ei: float,
+                      k0: float, beta: float, out: np.ndarray) -> None:
+    """out += beta K(q) qd: Kelvin-Voigt damping, the strain and curvature rates times beta."""
+    for j in range(n):
+        s, _ = _segment(q, j, h)
+        duj = qd[2 * j - 2] if j > 0 else 0.0
+        dvj = qd[2 * j - 1] if j > 0 else 0.0
+        rate = (qd[2 * j] - duj) / h + s * (qd[2 * j + 1] - dvj) / h
+        axial = beta * ea * rate
+        if j > 0:
+            out[2 * j - 2] -= axial
+            out[2 * j - 1] -= axial * s
+        out[2 * j] += axial
+        out[2 * j + 1] += axial * s
+    for i in range(1, n):
+        vm = qd[2 * i - 3] if i > 1 else 0.0
+        moment = beta * ei * (qd[2 * i + 1] - 2.0 * qd[2 * i - 1] + vm) / (h * h * h)
+        if i > 1:
+            out[2 * i - 3] += moment
+        out[2 * i - 1] -= 2.0 * moment
+        out[2 * i + 1] += moment
+    out[1] += beta * k0 * qd[1]
 
 
 @njit(cache=True)
@@ -248,4 +294,5 @@ def stress_profile(q: np.ndarray, n: int, h: float, e: float, outer_diameter: fl
         total[i] = abs(axial[i]) + bending[i]
 
 
-__all__ = ["Beam", "internal_force", "add_tangent", "stress_profile", "HALF_BANDWIDTH"]
+__all__ = ["Beam", "internal_force", "add_damping_force", "add_tangent", "stress_profile",
+           "first_axial_omega", "HALF_BANDWIDTH"]

@@ -125,6 +125,10 @@ SPECS: tuple[Spec, ...] = (
          "Direction of the end tension: 'vertical' (dead load) or 'follower' (along the tangent)",
          default="vertical", choices=("vertical", "follower")),
     Spec("yield_stress", float, "Pa", "Yield stress, for reporting utilisation", **_POS),
+    Spec("structural_damping_ratio", float, "-",
+         "Kelvin-Voigt structural damping, fraction of critical at the first axial mode "
+         "(stiffness-proportional; the paper uses none)", default=0.0, low=0.0, high=1.0,
+         high_open=True),
     # --- environment -------------------------------------------------------------------------
     Spec("water_depth", float, "m", "Water depth d from the sea bed to the still water level",
          **_POS),
@@ -201,6 +205,7 @@ class TetherParameters:
     water_depth: float
     rotary_inertia: bool = True
     tension_direction: str = "vertical"
+    structural_damping_ratio: float = 0.0
     anchor_height: float = 0.0
     fluid_density: float = 1025.0
     gravity: float = 9.81

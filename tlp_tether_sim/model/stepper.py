@@ -28,7 +28,7 @@ import numpy as np
 from numba import njit
 
 from .banded import HALF_BANDWIDTH, band_lu, band_solve
-from .beam import Beam, add_tangent, internal_force, stress_profile
+from .beam import Beam, add_damping_force, add_tangent, internal_force, stress_profile
 from .morison import morison_load
 from .parameters import SPEC_BY_NAME, ParameterError, TetherParameters
 from .statics import static_equilibrium
@@ -64,10 +64,13 @@ def _slope(q: np.ndarray, i: int, n: int, h: float) -> float:
 
 
 @njit(cache=True)
-def residual(q, qd, qdd, tension, follower, n, h, ea, ei, k0, mass, rotary, load, drag,
+def residual(q, qd, qdd, tension, follower, n, h, ea, ei, k0, damping, mass, rotary, load, drag,
              inertia, added, w_y, w_x, dw_y, dw_x, out, w_rel):
-    """out = M qdd + f_int(q) - f_ext(q, qd, qdd) [N]; w_rel (N,) gets the relative velocities."""
+    """out = M qdd + f_int(q) + f_damp(q, qd) - f_ext(q, qd, qdd) [N]; w_rel (N,) gets the
+    relative velocities."""
     internal_force(q, n, h, ea, ei, k0, out)
+    if damping != 0.0:
+        add_damping_force(q, qd, n, h, ea, ei, k0, damping, out)
     for k in range(2 * n):
         out[k] += mass[k] * qdd[k] - load[k]
     if rotary != 0.0:
@@ -94,13 +97,14 @@ def residual(q, qd, qdd, tension, follower, n, h, ea, ei, k0, mass, rotary, load
 
 
 @njit(cache=True)
-def iteration_matrix(q, tension, follower, n, h, ea, ei, k0, mass, rotary, drag, added, w_rel,
-                     c_m, c_c, c_k, band):
+def iteration_matrix(q, tension, follower, n, h, ea, ei, k0, damping, mass, rotary, drag, added,
+                     w_rel, c_m, c_c, c_k, band):
     """band = c_m dR/dqdd + c_c dR/dqd + c_k dR/dq (the leading terms), row-wise band."""
     bw = (band.shape[1] - 1) // 2
     band[:, :] = 0.0
-    if c_k != 0.0:
-        add_tangent(q, n, h, ea, ei, k0, c_k, band)
+    if c_k != 0.0 or c_c * damping != 0.0:
+        # stiffness-proportional damping: its velocity derivative is damping * K
+        add_tangent(q, n, h, ea, ei, k0, c_k + c_c * damping, band)
         if follower:
             band[2 * n - 1, bw] -= c_k * tension / h
             band[2 * n - 1, bw - 2] += c_k * tension / h
@@ -121,8 +125,8 @@ def iteration_matrix(q, tension, follower, n, h, ea, ei, k0, mass, rotary, drag,
 
 
 @njit(cache=True)
-def gen_alpha_step(q, qd, qdd, t, dt, tension, follower, n, h, ea, ei, k0, mass, rotary, load,
-                   drag, inertia, added, omega, phase, hor, ver, alpha_m, alpha_f, beta, gamma,
+def gen_alpha_step(q, qd, qdd, t, dt, tension, follower, n, h, ea, ei, k0, damping, mass,
+                   rotary, load, drag, inertia, added, omega, phase, hor, ver, alpha_m, alpha_f, beta, gamma,
                    tol, max_iter, max_disp, work, nwork, band):
     """Advance (q, qd, qdd) from t to t + dt in place. Returns iterations used, or a code < 0.
 
@@ -145,11 +149,11 @@ def gen_alpha_step(q, qd, qdd, t, dt, tension, follower, n, h, ea, ei, k0, mass,
             qa[k] = (1.0 - alpha_f) * q1k + alpha_f * q[k]
             va[k] = (1.0 - alpha_f) * v1k + alpha_f * qd[k]
             aa[k] = (1.0 - alpha_m) * a_new[k] + alpha_m * qdd[k]
-        residual(qa, va, aa, tension, follower, n, h, ea, ei, k0, mass, rotary, load, drag,
-                 inertia, added, w_y, w_x, dw_y, dw_x, res, w_rel)
+        residual(qa, va, aa, tension, follower, n, h, ea, ei, k0, damping, mass, rotary, load,
+                 drag, inertia, added, w_y, w_x, dw_y, dw_x, res, w_rel)
         if it == 1:
-            iteration_matrix(qa, tension, follower, n, h, ea, ei, k0, mass, rotary, drag, added,
-                             w_rel, 1.0 - alpha_m, (1.0 - alpha_f) * gdt, (1.0 - alpha_f) * bdt2,
+            iteration_matrix(qa, tension, follower, n, h, ea, ei, k0, damping, mass, rotary, drag,
+                             added, w_rel, 1.0 - alpha_m, (1.0 - alpha_f) * gdt, (1.0 - alpha_f) * bdt2,
                              band)
             if not band_lu(band):
                 return _SINGULAR
@@ -181,8 +185,8 @@ def gen_alpha_step(q, qd, qdd, t, dt, tension, follower, n, h, ea, ei, k0, mass,
 
 
 @njit(cache=True)
-def run_steps(tensions, q, qd, qdd, t0, dt, follower, n, h, ea, ei, k0, mass, rotary, load,
-              drag, inertia, added, omega, phase, amplitude, hor, ver, alpha_m, alpha_f, beta,
+def run_steps(tensions, q, qd, qdd, t0, dt, follower, n, h, ea, ei, k0, damping, mass, rotary,
+              load, drag, inertia, added, omega, phase, amplitude, hor, ver, alpha_m, alpha_f, beta,
               gamma, tol, max_iter, max_disp, e, outer_diameter, ghost_ratio, work, nwork, band,
               profile, record, totals):
     """Run len(tensions) steps, writing one row of RECORD_COLUMNS per step into ``record``
@@ -193,8 +197,8 @@ def run_steps(tensions, q, qd, qdd, t0, dt, follower, n, h, ea, ei, k0, mass, ro
     iters = 0
     for s in range(tensions.shape[0]):
         t = t0 + s * dt
-        code = gen_alpha_step(q, qd, qdd, t, dt, tensions[s], follower, n, h, ea, ei, k0, mass,
-                              rotary, load, drag, inertia, added, omega, phase, hor, ver,
+        code = gen_alpha_step(q, qd, qdd, t, dt, tensions[s], follower, n, h, ea, ei, k0,
+                              damping, mass, rotary, load, drag, inertia, added, omega, phase, hor, ver,
                               alpha_m, alpha_f, beta, gamma, tol, max_iter, max_disp, work,
                               nwork, band)
         if code < 0:
@@ -346,7 +350,7 @@ class Stepper:
                         kin[0], kin[1], kin[2], kin[3], cbuf, sbuf)
         res, w_rel, zero = np.zeros(2 * n), np.zeros(n), np.zeros(2 * n)
         args = (tension, p.tension_direction == "follower", n, b.h, p.axial_stiffness,
-                p.bending_stiffness, b.base_stiffness, b.mass, b.rotary)
+                p.bending_stiffness, b.base_stiffness, b.damping, b.mass, b.rotary)
         residual(q, qd, zero, *args, b.load, b.drag, b.inertia, b.added, kin[0], kin[1],
                  kin[2], kin[3], res, w_rel)
         band = np.zeros((2 * n, 2 * HALF_BANDWIDTH + 1))
@@ -403,7 +407,8 @@ class Stepper:
         done, iters, code = run_steps(
             tensions, self.q, self.qd, self.qdd, self.time, p.time_step,
             p.tension_direction == "follower", p.nodes, b.h, p.axial_stiffness,
-            p.bending_stiffness, b.base_stiffness, b.mass, b.rotary, b.load, b.drag, b.inertia,
+            p.bending_stiffness, b.base_stiffness, b.damping, b.mass, b.rotary, b.load, b.drag,
+            b.inertia,
             b.added, self.waves.omega, self.waves.phase, self.waves.amplitude, self._hor,
             self._ver, am, af, beta, gamma, tol, max_iter, max_disp, p.youngs_modulus,
             p.outer_diameter, b.ghost_ratio, self._work, self._nwork, self._band, self._profile,
@@ -442,7 +447,8 @@ class Stepper:
         code = gen_alpha_step(
             self.q, self.qd, self.qdd, self.time, p.time_step, self.tension,
             p.tension_direction == "follower", p.nodes, b.h, p.axial_stiffness,
-            p.bending_stiffness, b.base_stiffness, b.mass, b.rotary, b.load, b.drag, b.inertia,
+            p.bending_stiffness, b.base_stiffness, b.damping, b.mass, b.rotary, b.load, b.drag,
+            b.inertia,
             b.added, self.waves.omega, self.waves.phase, self._hor, self._ver, am, af, beta,
             gamma, tol, max_iter, max_disp, self._work, self._nwork, self._band)
         if code < 0:
