@@ -207,7 +207,7 @@ def test_structural_damping_decays_the_axial_mode_at_the_stated_ratio():
 
 def test_damping_force_is_beta_times_stiffness_times_velocity():
     from tlp_tether_sim.model.banded import band_to_dense
-    from tlp_tether_sim.model.beam import add_damping_force, add_tangent
+    from tlp_tether_sim.model.beam import add_section_forces, add_tangent, internal_force
 
     p = load_preset("tether", nodes=6)
     b = Stepper(p).beam
@@ -216,6 +216,8 @@ def test_damping_force_is_beta_times_stiffness_times_velocity():
     band = np.zeros((12, 9))
     add_tangent(q, 6, b.h, p.axial_stiffness, p.bending_stiffness, b.base_stiffness, 1.0, band)
     out = np.zeros(12)
-    add_damping_force(q, qd, 6, b.h, p.axial_stiffness, p.bending_stiffness, b.base_stiffness,
-                      0.01, out)
-    assert np.allclose(out, 0.01 * band_to_dense(band) @ qd, rtol=1e-12, atol=1e-6)
+    add_section_forces(q, qd, 6, b.h, p.axial_stiffness, p.bending_stiffness, b.base_stiffness,
+                       0.01, out)
+    elastic = np.zeros(12)
+    internal_force(q, 6, b.h, p.axial_stiffness, p.bending_stiffness, b.base_stiffness, elastic)
+    assert np.allclose(out - elastic, 0.01 * band_to_dense(band) @ qd, rtol=1e-12, atol=1e-6)

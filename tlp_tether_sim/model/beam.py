@@ -130,7 +130,8 @@ class Beam:
             r = (k * h - 2.0 * ei) / (k * h + 2.0 * ei)
             k0 = ei * (1.0 + r) ** 2 / (2.0 * h**3) + k * (1.0 - r) ** 2 / (4.0 * h**2)
         rotary = p.density * p.second_moment / h if p.rotary_inertia else 0.0
-        beta = 2.0 * p.structural_damping_ratio / first_axial_omega(p) if p.structural_damping_ratio else 0.0
+        zeta = p.structural_damping_ratio
+        beta = 2.0 * zeta / first_axial_omega(p) if zeta else 0.0
         return cls(p, n, h, x, mass, rotary, load, wet, wet_height, cd * wet, cm * wet, ca * wet,
                    k0, r, beta)
 
@@ -198,8 +199,23 @@ def internal_force(q: np.ndarray, n: int, h: float, ea: float, ei: float, k0: fl
                    out: np.ndarray) -> None:
     """out = dV/dq, the elastic restoring force on every DOF [N]; ``q`` shape (2N,)."""
     out[:] = 0.0
+    add_section_forces(q, q, n, h, ea, ei, k0, 0.0, out)
+
+
+@njit(cache=True)
+def add_section_forces(q: np.ndarray, qd: np.ndarray, n: int, h: float, ea: float, ei: float,
+                       k0: float, beta: float, out: np.ndarray) -> None:
+    """out += dV/dq + beta K(q) qd: elastic forces with Kelvin-Voigt damping.
+
+    The segment force is EA (eps + beta eps_t) and the nodal moment EI (kappa + beta kappa_t),
+    so beta = 0 gives the elastic forces alone (``qd`` is then not used).
+    """
     for j in range(n):  # segment between node j and j+1
         s, strain = _segment(q, j, h)
+        if beta != 0.0:
+            duj = qd[2 * j - 2] if j > 0 else 0.0
+            dvj = qd[2 * j - 1] if j > 0 else 0.0
+            strain += beta * ((qd[2 * j] - duj) / h + s * (qd[2 * j + 1] - dvj) / h)
         axial = ea * strain
         if j > 0:
             out[2 * j - 2] -= axial
@@ -208,37 +224,16 @@ def internal_force(q: np.ndarray, n: int, h: float, ea: float, ei: float, k0: fl
         out[2 * j + 1] += axial * s
     for i in range(1, n):  # curvature at interior nodes
         vm = q[2 * i - 3] if i > 1 else 0.0
-        moment = ei * (q[2 * i + 1] - 2.0 * q[2 * i - 1] + vm) / (h * h * h)
+        curv = q[2 * i + 1] - 2.0 * q[2 * i - 1] + vm
+        if beta != 0.0:
+            dvm = qd[2 * i - 3] if i > 1 else 0.0
+            curv += beta * (qd[2 * i + 1] - 2.0 * qd[2 * i - 1] + dvm)
+        moment = ei * curv / (h * h * h)
         if i > 1:
             out[2 * i - 3] += moment
         out[2 * i - 1] -= 2.0 * moment
         out[2 * i + 1] += moment
-    out[1] += k0 * q[1]
-
-
-@njit(cache=True)
-def add_damping_force(q: np.ndarray, qd: np.ndarray, n: int, h: float, ea: float, ei: float,
-                      k0: float, beta: float, out: np.ndarray) -> None:
-    """out += beta K(q) qd: Kelvin-Voigt damping, the strain and curvature rates times beta."""
-    for j in range(n):
-        s, _ = _segment(q, j, h)
-        duj = qd[2 * j - 2] if j > 0 else 0.0
-        dvj = qd[2 * j - 1] if j > 0 else 0.0
-        rate = (qd[2 * j] - duj) / h + s * (qd[2 * j + 1] - dvj) / h
-        axial = beta * ea * rate
-        if j > 0:
-            out[2 * j - 2] -= axial
-            out[2 * j - 1] -= axial * s
-        out[2 * j] += axial
-        out[2 * j + 1] += axial * s
-    for i in range(1, n):
-        vm = qd[2 * i - 3] if i > 1 else 0.0
-        moment = beta * ei * (qd[2 * i + 1] - 2.0 * qd[2 * i - 1] + vm) / (h * h * h)
-        if i > 1:
-            out[2 * i - 3] += moment
-        out[2 * i - 1] -= 2.0 * moment
-        out[2 * i + 1] += moment
-    out[1] += beta * k0 * qd[1]
+    out[1] += k0 * (q[1] + beta * qd[1])
 
 
 @njit(cache=True)
@@ -294,5 +289,5 @@ def stress_profile(q: np.ndarray, n: int, h: float, e: float, outer_diameter: fl
         total[i] = abs(axial[i]) + bending[i]
 
 
-__all__ = ["Beam", "internal_force", "add_damping_force", "add_tangent", "stress_profile",
+__all__ = ["Beam", "internal_force", "add_section_forces", "add_tangent", "stress_profile",
            "first_axial_omega", "HALF_BANDWIDTH"]

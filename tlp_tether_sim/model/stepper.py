@@ -28,7 +28,7 @@ import numpy as np
 from numba import njit
 
 from .banded import HALF_BANDWIDTH, band_lu, band_solve
-from .beam import Beam, add_damping_force, add_tangent, internal_force, stress_profile
+from .beam import Beam, add_section_forces, add_tangent, stress_profile
 from .morison import morison_load
 from .parameters import SPEC_BY_NAME, ParameterError, TetherParameters
 from .statics import static_equilibrium
@@ -68,9 +68,8 @@ def residual(q, qd, qdd, tension, follower, n, h, ea, ei, k0, damping, mass, rot
              inertia, added, w_y, w_x, dw_y, dw_x, out, w_rel):
     """out = M qdd + f_int(q) + f_damp(q, qd) - f_ext(q, qd, qdd) [N]; w_rel (N,) gets the
     relative velocities."""
-    internal_force(q, n, h, ea, ei, k0, out)
-    if damping != 0.0:
-        add_damping_force(q, qd, n, h, ea, ei, k0, damping, out)
+    out[:] = 0.0
+    add_section_forces(q, qd, n, h, ea, ei, k0, damping, out)
     for k in range(2 * n):
         out[k] += mass[k] * qdd[k] - load[k]
     if rotary != 0.0:
@@ -126,8 +125,8 @@ def iteration_matrix(q, tension, follower, n, h, ea, ei, k0, damping, mass, rota
 
 @njit(cache=True)
 def gen_alpha_step(q, qd, qdd, t, dt, tension, follower, n, h, ea, ei, k0, damping, mass,
-                   rotary, load, drag, inertia, added, omega, phase, hor, ver, alpha_m, alpha_f, beta, gamma,
-                   tol, max_iter, max_disp, work, nwork, band):
+                   rotary, load, drag, inertia, added, omega, phase, hor, ver, alpha_m, alpha_f,
+                   beta, gamma, tol, max_iter, max_disp, work, nwork, band):
     """Advance (q, qd, qdd) from t to t + dt in place. Returns iterations used, or a code < 0.
 
     ``work`` is (5, 2N) scratch, ``nwork`` (7, max(N, P)) scratch, ``band`` (2N, 9).
@@ -153,8 +152,8 @@ def gen_alpha_step(q, qd, qdd, t, dt, tension, follower, n, h, ea, ei, k0, dampi
                  drag, inertia, added, w_y, w_x, dw_y, dw_x, res, w_rel)
         if it == 1:
             iteration_matrix(qa, tension, follower, n, h, ea, ei, k0, damping, mass, rotary, drag,
-                             added, w_rel, 1.0 - alpha_m, (1.0 - alpha_f) * gdt, (1.0 - alpha_f) * bdt2,
-                             band)
+                             added, w_rel, 1.0 - alpha_m, (1.0 - alpha_f) * gdt,
+                             (1.0 - alpha_f) * bdt2, band)
             if not band_lu(band):
                 return _SINGULAR
         for k in range(dof):
@@ -186,8 +185,8 @@ def gen_alpha_step(q, qd, qdd, t, dt, tension, follower, n, h, ea, ei, k0, dampi
 
 @njit(cache=True)
 def run_steps(tensions, q, qd, qdd, t0, dt, follower, n, h, ea, ei, k0, damping, mass, rotary,
-              load, drag, inertia, added, omega, phase, amplitude, hor, ver, alpha_m, alpha_f, beta,
-              gamma, tol, max_iter, max_disp, e, outer_diameter, ghost_ratio, work, nwork, band,
+              load, drag, inertia, added, omega, phase, amplitude, hor, ver, alpha_m, alpha_f,
+              beta, gamma, tol, max_iter, max_disp, e, outer_diameter, ghost_ratio, work, nwork, band,
               profile, record, totals):
     """Run len(tensions) steps, writing one row of RECORD_COLUMNS per step into ``record``
     and, when ``totals`` has rows, the total stress at every node (S, N + 1) into it.
@@ -198,8 +197,8 @@ def run_steps(tensions, q, qd, qdd, t0, dt, follower, n, h, ea, ei, k0, damping,
     for s in range(tensions.shape[0]):
         t = t0 + s * dt
         code = gen_alpha_step(q, qd, qdd, t, dt, tensions[s], follower, n, h, ea, ei, k0,
-                              damping, mass, rotary, load, drag, inertia, added, omega, phase, hor, ver,
-                              alpha_m, alpha_f, beta, gamma, tol, max_iter, max_disp, work,
+                              damping, mass, rotary, load, drag, inertia, added, omega, phase,
+                              hor, ver, alpha_m, alpha_f, beta, gamma, tol, max_iter, max_disp, work,
                               nwork, band)
         if code < 0:
             return s, iters, code
@@ -349,18 +348,25 @@ class Stepper:
         node_kinematics(t, self.waves.omega, self.waves.phase, self._hor, self._ver,
                         kin[0], kin[1], kin[2], kin[3], cbuf, sbuf)
         res, w_rel, zero = np.zeros(2 * n), np.zeros(n), np.zeros(2 * n)
-        args = (tension, p.tension_direction == "follower", n, b.h, p.axial_stiffness,
-                p.bending_stiffness, b.base_stiffness, b.damping, b.mass, b.rotary)
-        residual(q, qd, zero, *args, b.load, b.drag, b.inertia, b.added, kin[0], kin[1],
-                 kin[2], kin[3], res, w_rel)
+        residual(q, qd, zero, tension, *self._model_args(), kin[0], kin[1], kin[2], kin[3], res,
+                 w_rel)
         band = np.zeros((2 * n, 2 * HALF_BANDWIDTH + 1))
-        iteration_matrix(q, *args, b.drag, b.added, w_rel, 1.0, 0.0, 0.0, band)
+        iteration_matrix(q, tension, p.tension_direction == "follower", n, b.h,
+                         p.axial_stiffness, p.bending_stiffness, b.base_stiffness, b.damping,
+                         b.mass, b.rotary, b.drag, b.added, w_rel, 1.0, 0.0, 0.0, band)
         band_lu(band)
         rhs = -res
         band_solve(band, rhs)
         return rhs
 
     # ---- stepping -------------------------------------------------------------------------
+    def _model_args(self) -> tuple:
+        """The tether's arguments of the compiled kernels, from ``follower`` to ``added``."""
+        b, p = self.beam, self.params
+        return (p.tension_direction == "follower", p.nodes, b.h, p.axial_stiffness,
+                p.bending_stiffness, b.base_stiffness, b.damping, b.mass, b.rotary, b.load,
+                b.drag, b.inertia, b.added)
+
     def _tolerance(self) -> tuple[float, int, float]:
         return 1e-10 * self.params.length, 30, self.params.length
 
@@ -405,11 +411,8 @@ class Stepper:
         am, af, beta, gamma = self._alpha
         tol, max_iter, max_disp = self._tolerance()
         done, iters, code = run_steps(
-            tensions, self.q, self.qd, self.qdd, self.time, p.time_step,
-            p.tension_direction == "follower", p.nodes, b.h, p.axial_stiffness,
-            p.bending_stiffness, b.base_stiffness, b.damping, b.mass, b.rotary, b.load, b.drag,
-            b.inertia,
-            b.added, self.waves.omega, self.waves.phase, self.waves.amplitude, self._hor,
+            tensions, self.q, self.qd, self.qdd, self.time, p.time_step, *self._model_args(),
+            self.waves.omega, self.waves.phase, self.waves.amplitude, self._hor,
             self._ver, am, af, beta, gamma, tol, max_iter, max_disp, p.youngs_modulus,
             p.outer_diameter, b.ghost_ratio, self._work, self._nwork, self._band, self._profile,
             record, totals)
@@ -441,15 +444,12 @@ class Stepper:
             if not math.isfinite(tension):
                 raise ValueError(f"tension = {tension!r} is not finite [N]")
             self.tension = float(tension)
-        p, b = self.params, self.beam
+        p = self.params
         am, af, beta, gamma = self._alpha
         tol, max_iter, max_disp = self._tolerance()
         code = gen_alpha_step(
-            self.q, self.qd, self.qdd, self.time, p.time_step, self.tension,
-            p.tension_direction == "follower", p.nodes, b.h, p.axial_stiffness,
-            p.bending_stiffness, b.base_stiffness, b.damping, b.mass, b.rotary, b.load, b.drag,
-            b.inertia,
-            b.added, self.waves.omega, self.waves.phase, self._hor, self._ver, am, af, beta,
+            self.q, self.qd, self.qdd, self.time, p.time_step, self.tension, *self._model_args(),
+            self.waves.omega, self.waves.phase, self._hor, self._ver, am, af, beta,
             gamma, tol, max_iter, max_disp, self._work, self._nwork, self._band)
         if code < 0:
             self._fail(code)

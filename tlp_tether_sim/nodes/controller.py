@@ -124,7 +124,8 @@ class Controller(Node):
 
 def main(args: list[str] | None = None) -> int:
     """Entry point of ``ros2 run tlp_tether_sim controller``."""
-    return spin_node(Controller, args, name="controller", errors=(ParameterError, ParameterException, FileNotFoundError, ValueError))
+    return spin_node(Controller, args, name="controller",
+                     errors=(ParameterError, ParameterException, FileNotFoundError, ValueError))
 
 
 if __name__ == "__main__":

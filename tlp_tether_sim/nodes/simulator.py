@@ -306,7 +306,8 @@ class Simulator(Node):
 
 def main(args: list[str] | None = None) -> int:
     """Entry point of ``ros2 run tlp_tether_sim simulator``."""
-    return spin_node(Simulator, args, name="simulator", errors=(ParameterError, ParameterException, FileNotFoundError))
+    return spin_node(Simulator, args, name="simulator",
+                     errors=(ParameterError, ParameterException, FileNotFoundError))
 
 
 if __name__ == "__main__":
