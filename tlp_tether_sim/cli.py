@@ -18,7 +18,7 @@ import yaml
 
 from . import __version__
 from .model import (RECORD_COLUMNS, RECORD_UNITS, Beam, ParameterError, SimulationError, Stepper,
-                    TetherParameters, load_parameter_file, natural_frequencies)
+                    TetherParameters, load_parameter_file, load_preset, natural_frequencies)
 from .model.presets import preset_path
 
 #: CSV column names: the record columns with their unit.
@@ -225,7 +225,7 @@ def cmd_sweep(args: argparse.Namespace) -> int:
     seeds = int(spec.get("seeds", args.seeds))
     duration = float(spec.get("duration", args.duration or 600.0))
     for v in values:  # refuse bad values before starting anything
-        load_preset_checked(preset, {**fixed, name: v})
+        load_preset(preset, **{**fixed, name: v})
     labels = [f"{name}={v:g}" if isinstance(v, float) else f"{name}={v}" for v in values]
     tasks = [make_task(preset=preset, duration=duration, seed=seed, changes={**fixed, name: v},
                        label=lab) for v, lab in zip(values, labels) for seed in range(1, seeds + 1)]
@@ -246,13 +246,6 @@ def cmd_sweep(args: argparse.Namespace) -> int:
     (args.out / "sweep_summary.json").write_text(json.dumps(_json_safe(agg), indent=2) + "\n")
     print(f"wrote {args.out / 'sweep_results.csv'} and {args.out / 'sweep_summary.json'}")
     return 0
-
-
-def load_preset_checked(preset: str, changes: dict[str, Any]) -> TetherParameters:
-    """The preset with ``changes``, validated (raises ParameterError with the reason)."""
-    from .model import load_preset
-
-    return load_preset(preset, **changes)
 
 
 def build_parser() -> argparse.ArgumentParser:

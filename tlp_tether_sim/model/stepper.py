@@ -274,21 +274,19 @@ class Stepper:
         self.reset(params.wave_seed)
 
     # ---- state ----------------------------------------------------------------------------
-    def reset(self, seed: int | None = None, *, tension: float | None = None) -> None:
-        """Restart at t = 0 from the initial state, with a new wave realisation if ``seed`` given.
+    def reset(self, seed: int | None = None) -> None:
+        """Restart at t = 0 from the initial state (under ``params.tension``).
 
         Parameters
         ----------
         seed : int, optional
             Seed of the random phases; default: keep the current one.
-        tension : float, optional
-            End tension for the initial state [N]; default ``params.tension``.
         """
         p = self.params
         if seed is not None and seed != p.wave_seed:
             self.params = p = p.replace(wave_seed=int(seed))
         self._make_waves()
-        self.tension = p.tension if tension is None else float(tension)
+        self.tension = p.tension
         n = p.nodes
         if p.initial_state == "static":
             self.q = static_equilibrium(self.beam, self.tension)
