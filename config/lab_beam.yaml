@@ -32,6 +32,9 @@
     tension: 0.0                  # N (0B; the paper sweeps 0B..100B, B = buoyancy = 5.2 N)
     tension_min: 0.0              # N
     tension_max: 2000.0           # N
+    # slew limit of the applied tension: 100 N/s moves the tension from 0 to 100B (520 N) in
+    # about 5 s, the pace of a hand-operated lab tensioner
+    tension_rate_limit: 100.0     # N/s
     nodes: 14                     # the paper's node count
     time_step: 0.002              # s
     rho_infinity: 0.9

@@ -37,6 +37,14 @@
     tension: 15328125.0           # N = 1562.5 t (pretension per tether, Table 5)
     tension_min: 0.0              # N
     tension_max: 49050000.0       # N = 5000 t, above the paper's largest case (4687.5 t)
+    # Slew limit of the applied tension: 1 MN/s (about 100 t/s) changes the pretension by a
+    # full 1562.5 t in 15 s, the pace of a hydraulic tensioner; a faster command is followed at
+    # this rate, so a command cannot hammer the first axial mode (4.5 Hz)
+    tension_rate_limit: 1.0e6     # N/s
+    # Stress guard: commands that would take the utilisation (max total stress over
+    # allowable_stress_fraction * yield_stress) above this level are limited
+    allowable_stress_fraction: 1.0
+    utilisation_trip: 1.0
     nodes: 14                     # the paper's node count
     time_step: 0.02               # s: 10 steps per period of the first axial mode (~5 Hz)
     rho_infinity: 0.9

@@ -143,7 +143,7 @@ def test_refused_parameter_change_keeps_the_old_value():
         assert sim.stepper.params.significant_wave_height == 15.0
         results = sim.set_parameters([Parameter("tension", value=1.0e12)])
         assert not results[0].successful and "tension" in results[0].reason
-        assert sim.tension_now == sim.params.tension
+        assert sim.command == sim.params.tension
         results = sim.set_parameters([Parameter("significant_wave_height", value="high")])
         assert not results[0].successful and "significant_wave_height" in results[0].reason
         # a live change that is safe takes effect (an integer is a number too)
@@ -177,18 +177,27 @@ def test_two_namespaces_do_not_hear_each_other():
         assert spin_until(ex, lambda: probe.last("/a/tension").data == t1, 10)
         spin_for(ex, 0.3)
         assert probe.last("/b/tension").data == b.params.tension
-        assert b.tension_now == b.params.tension
+        assert b.command == b.params.tension
 
 
 def test_divergence_is_reported_publishing_stops_and_reset_recovers():
+    # commands can no longer drive the run out of its physics, so the runaway is injected: the
+    # top node flung upwards at 200 m/s strains the tendon far beyond yield within a step or two
     with ros_context() as (ctx, ex):
-        sim = make_sim(ctx, real_time_factor=0.0, tension_min=-1.0e9, tension=-5.0e8,
-                       diagnostics_rate=20.0)
+        sim = make_sim(ctx, real_time_factor=10.0, diagnostics_rate=20.0)
         probe = Probe(ctx, TOPICS)
         for n in (sim, probe):
             ex.add_node(n)
+        assert spin_until(ex, lambda: len(probe.msgs["stress/total"]) > 5, 20)
+        qd = sim.stepper.qd.copy()
+        qd[-2] = 200.0
+        sim.stepper.set_state(sim.stepper.q, qd, time=sim.stepper.time)
         assert spin_until(ex, lambda: sim.stepper.status == "failed", 60)
-        spin_for(ex, 0.3)  # deliver what was published before the failure
+        assert "strain" in sim.stepper.message
+        spin_for(ex, 0.5)  # deliver what was published before the failure
+        # nothing beyond the physical bound was published
+        limit = sim.params.divergence_strain_factor * sim.params.yield_stress
+        assert max(m.data for _, m in probe.msgs["stress/total"]) < limit
         count = len(probe.msgs["tip_displacement"])
         spin_for(ex, 0.5)
         assert len(probe.msgs["tip_displacement"]) == count   # no numbers after the failure
@@ -217,7 +226,6 @@ def test_pacing_tracks_wall_clock(factor):
         sim_elapsed = from_msg(last.header.stamp) - start_sim
         # a shared machine: 10 % of the elapsed time plus a few ticks
         assert sim_elapsed == pytest.approx(factor * (wall - start_wall), rel=0.1, abs=0.1)
-        assert sim.overruns == 0 or sim._achieved > 0
 
 
 def test_qos_is_overridable_by_parameters():

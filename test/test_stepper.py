@@ -128,7 +128,7 @@ def test_step_by_step_equals_advance():
 
 def test_divergence_is_detected_and_reset_recovers():
     # far beyond the buckling load, in calm water: the solution runs away
-    p = load_preset("tether", nodes=14, significant_wave_height=0.0, tension_min=-1e9)
+    p = load_preset("tether", nodes=14, significant_wave_height=0.0)
     s = Stepper(p)
     q = s.q.copy()
     q[1::2] = 0.01 * s.beam.x[1:] / p.length

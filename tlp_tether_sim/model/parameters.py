@@ -47,6 +47,8 @@ class Spec:
         Allowed values for strings.
     live : bool
         Whether the running simulator may apply a change without a restart.
+    allow_inf : bool
+        Whether +inf is a meaningful value (a rigid spring); otherwise numbers must be finite.
     """
 
     name: str
@@ -60,6 +62,7 @@ class Spec:
     high_open: bool = False
     choices: tuple[str, ...] = ()
     live: bool = False
+    allow_inf: bool = False
 
     def range_text(self) -> str:
         """Human-readable allowed range, e.g. ``(0, inf)``."""
@@ -67,8 +70,8 @@ class Spec:
             return "one of " + ", ".join(repr(c) for c in self.choices)
         if self.kind is bool:
             return "true or false"
-        left = "(" if self.low_open else "["
-        right = ")" if self.high_open else "]"
+        left = "(" if self.low_open or math.isinf(self.low) else "["
+        right = ")" if self.high_open or (math.isinf(self.high) and not self.allow_inf) else "]"
         return f"{left}{self.low:g}, {self.high:g}{right}"
 
     def check(self, value: Any) -> Any:
@@ -94,6 +97,8 @@ class Spec:
             raise ParameterError(f"{where}: expected a whole number")
         if math.isnan(number):
             raise ParameterError(f"{where}: not a number")
+        if math.isinf(number) and not (self.allow_inf and number > 0):
+            raise ParameterError(f"{where} [{self.unit}] must be finite; allowed {self.range_text()}")
         below = number <= self.low if self.low_open else number < self.low
         above = number >= self.high if self.high_open else number > self.high
         if below or above:
@@ -116,7 +121,8 @@ SPECS: tuple[Spec, ...] = (
     Spec("density", float, "kg/m^3", "Density rho_t of the tether material", **_POS),
     Spec("youngs_modulus", float, "Pa", "Young's modulus E", **_POS),
     Spec("base_spring_stiffness", float, "N*m/rad",
-         "Torsional spring K at the anchor: 0 is pinned, .inf is clamped", **_NONNEG),
+         "Torsional spring K at the anchor: 0 is pinned, .inf is clamped", allow_inf=True,
+         **_NONNEG),
     Spec("tip_mass", float, "kg", "Tip mass M_p (inertia only; its weight is inside the tension)",
          **_NONNEG),
     Spec("rotary_inertia", bool, "-", "Include the rotary inertia rho*I of the cross-section",
@@ -124,7 +130,15 @@ SPECS: tuple[Spec, ...] = (
     Spec("tension_direction", str, "-",
          "Direction of the end tension: 'vertical' (dead load) or 'follower' (along the tangent)",
          default="vertical", choices=("vertical", "follower")),
-    Spec("yield_stress", float, "Pa", "Yield stress, for reporting utilisation", **_POS),
+    Spec("yield_stress", float, "Pa", "Yield stress of the tendon steel", **_POS),
+    Spec("allowable_stress_fraction", float, "-",
+         "Allowable combined (axial + bending) stress as a fraction of yield_stress; "
+         "utilisation = max total stress / (fraction * yield_stress)", default=1.0, low=0.0,
+         low_open=True, high=1.0),
+    Spec("divergence_strain_factor", float, "-",
+         "Fibre strain, in multiples of the yield strain, beyond which the solution is taken as "
+         "diverged (the elastic model no longer holds) and stepping stops", default=3.0, low=1.0,
+         high=100.0),
     Spec("structural_damping_ratio", float, "-",
          "Kelvin-Voigt structural damping, fraction of critical at the first axial mode "
          "(stiffness-proportional; the paper uses none)", default=0.0, low=0.0, high=1.0,
@@ -155,10 +169,19 @@ SPECS: tuple[Spec, ...] = (
     Spec("wave_seed", int, "-", "Seed of the random phases (same seed, same sea)", default=1,
          low=0, high=2**31 - 1, live=True),
     # --- end tension -------------------------------------------------------------------------
-    Spec("tension", float, "N", "End tension T applied until a command arrives", default=0.0,
-         live=True),
-    Spec("tension_min", float, "N", "Smallest tension command accepted", default=0.0, live=True),
-    Spec("tension_max", float, "N", "Largest tension command accepted", default=1.0e9, live=True),
+    Spec("tension", float, "N",
+         "End tension T applied until a command arrives; within [tension_min, tension_max]",
+         default=0.0, live=True, **_NONNEG),
+    Spec("tension_min", float, "N", "Smallest tension command accepted (set at start-up)",
+         default=0.0, **_NONNEG),
+    Spec("tension_max", float, "N", "Largest tension command accepted (set at start-up)",
+         default=1.0e9, **_NONNEG),
+    Spec("tension_rate_limit", float, "N/s",
+         "Fastest change of the applied tension: commands are followed at most at this rate "
+         "(the tensioner's slew rate)", default=1.0e6, **_POS),
+    Spec("utilisation_trip", float, "-",
+         "Stress guard: a tension command that would take the utilisation above this level is "
+         "limited (and counted)", default=1.0, low=0.0, low_open=True, high=10.0),
     # --- numerics ----------------------------------------------------------------------------
     Spec("nodes", int, "-", "Number N of finite-difference nodes above the anchor", default=14,
          low=4, high=5000),
@@ -203,6 +226,8 @@ class TetherParameters:
     tip_mass: float
     yield_stress: float
     water_depth: float
+    allowable_stress_fraction: float = 1.0
+    divergence_strain_factor: float = 3.0
     rotary_inertia: bool = True
     tension_direction: str = "vertical"
     structural_damping_ratio: float = 0.0
@@ -219,6 +244,8 @@ class TetherParameters:
     tension: float = 0.0
     tension_min: float = 0.0
     tension_max: float = 1.0e9
+    tension_rate_limit: float = 1.0e6
+    utilisation_trip: float = 1.0
     nodes: int = 14
     time_step: float = 0.02
     rho_infinity: float = 0.9
@@ -235,6 +262,10 @@ class TetherParameters:
             raise ParameterError(
                 f"parameter 'tension_min' = {self.tension_min!r} must not exceed "
                 f"'tension_max' = {self.tension_max!r} [N]")
+        if not self.tension_min <= self.tension <= self.tension_max:
+            raise ParameterError(
+                f"parameter 'tension' = {self.tension!r} [N] is outside the command limits "
+                f"['tension_min', 'tension_max'] = [{self.tension_min:g}, {self.tension_max:g}] N")
         if self.anchor_height >= self.water_depth:
             raise ParameterError(
                 f"parameter 'anchor_height' = {self.anchor_height!r} must be below the surface, "
@@ -300,6 +331,11 @@ class TetherParameters:
         return self.density * self.area
 
     @property
+    def allowable_stress(self) -> float:
+        """Allowable combined stress, allowable_stress_fraction * yield_stress [Pa]."""
+        return self.allowable_stress_fraction * self.yield_stress
+
+    @property
     def displaced_area(self) -> float:
         """A_f, the displaced fluid cross-section [m^2]."""
         return math.pi / 4.0 * self.buoyancy_diameter**2
@@ -323,5 +359,6 @@ class TetherParameters:
 # Parameters of the simulator node that share the YAML files but are not model inputs.
 NODE_ONLY = (
     "preset", "real_time_factor", "publish_rate", "shape_rate", "publish_clock",
-    "diagnostics_rate", "max_steps_per_tick", "frame_id", "use_sim_time",
+    "diagnostics_rate", "max_steps_per_tick", "tick_budget", "frame_id", "use_sim_time",
+    "allow_live_limits",
 )

@@ -41,13 +41,27 @@ RECORD_COLUMNS = ("time", "tip_axial_displacement", "tip_transverse_displacement
 RECORD_UNITS = ("s", "m", "m", "Pa", "Pa", "Pa", "N", "m")
 
 # Return codes of the compiled step.
-_NOT_CONVERGED, _NON_FINITE, _TOO_LARGE, _SINGULAR = -1, -2, -3, -4
+_NOT_CONVERGED, _NON_FINITE, _TOO_LARGE, _SINGULAR, _OVERSTRAINED, _BUCKLED = -1, -2, -3, -4, -5, -6
 _FAILURES = {
     _NOT_CONVERGED: "Newton iterations did not converge",
     _NON_FINITE: "the state became non-finite",
     _TOO_LARGE: "the transverse displacement exceeded the tether length (diverging solution)",
     _SINGULAR: "the iteration matrix is singular",
+    _OVERSTRAINED: "the fibre strain exceeded divergence_strain_factor times the yield strain "
+                   "(diverging solution, or far outside the elastic model)",
+    _BUCKLED: "the axial compression exceeded the Euler load pi^2 EI / L^2 (buckling: the "
+              "tendon cannot carry it)",
 }
+_ENERGY_GROWTH = -7
+_FAILURES[_ENERGY_GROWTH] = ("the mechanical energy grew with no input (calm sea, constant "
+                             "tension): numerical divergence")
+
+#: Entries of the ``limits`` array of the compiled step (one packed argument, not five).
+LIMIT_DISPLACEMENT, LIMIT_STRAIN, LIMIT_COMPRESSION, LIMIT_HALF_DIAMETER, LIMIT_GHOST = range(5)
+
+
+#: Steps between two energy checks in :meth:`Stepper.step` (each costs a few microseconds).
+ENERGY_CHECK_STEPS = 50
 
 
 class SimulationError(RuntimeError):
@@ -61,6 +75,36 @@ def _slope(q: np.ndarray, i: int, n: int, h: float) -> float:
         return (q[2 * n - 1] - q[2 * n - 3]) / h
     vm = q[2 * i - 3] if i > 1 else 0.0
     return (q[2 * i + 1] - vm) / (2.0 * h)
+
+
+@njit(cache=True)
+def check_limits(q: np.ndarray, n: int, h: float, ea: float, limits: np.ndarray) -> int:
+    """0 if the state is physical, else the failure code (see ``LIMIT_*`` for ``limits``).
+
+    Checks every segment's axial force against the Euler load, and the largest fibre strain
+    |eps_axial| + (D_o/2) |v''| at every node against the strain limit; then |v| < L.
+    """
+    max_strain, max_comp = limits[LIMIT_STRAIN], limits[LIMIT_COMPRESSION]
+    half_d, ghost = limits[LIMIT_HALF_DIAMETER], limits[LIMIT_GHOST]
+    prev = 0.0
+    for j in range(n):
+        uj = q[2 * j - 2] if j > 0 else 0.0
+        vj = q[2 * j - 1] if j > 0 else 0.0
+        slope = (q[2 * j + 1] - vj) / h
+        eps = (q[2 * j] - uj) / h + 0.5 * slope * slope
+        if ea * eps < -max_comp:
+            return _BUCKLED
+        vm = q[2 * j - 3] if j > 1 else (0.0 if j == 1 else ghost * q[1])
+        v0 = q[2 * j - 1] if j > 0 else 0.0
+        curv = abs(q[2 * j + 1] - 2.0 * v0 + vm) / (h * h)
+        axial = abs(eps) if j == 0 else 0.5 * (abs(prev) + abs(eps))
+        if axial + half_d * curv > max_strain or abs(eps) > max_strain:
+            return _OVERSTRAINED
+        prev = eps
+    for i in range(n):
+        if abs(q[2 * i + 1]) > limits[LIMIT_DISPLACEMENT]:
+            return _TOO_LARGE
+    return 0
 
 
 @njit(cache=True)
@@ -126,9 +170,10 @@ def iteration_matrix(q, tension, follower, n, h, ea, ei, k0, damping, mass, rota
 @njit(cache=True)
 def gen_alpha_step(q, qd, qdd, t, dt, tension, follower, n, h, ea, ei, k0, damping, mass,
                    rotary, load, drag, inertia, added, omega, phase, hor, ver, alpha_m, alpha_f,
-                   beta, gamma, tol, max_iter, max_disp, work, nwork, band):
+                   beta, gamma, tol, max_iter, limits, work, nwork, band):
     """Advance (q, qd, qdd) from t to t + dt in place. Returns iterations used, or a code < 0.
 
+    ``limits`` is the packed physical bounds of :func:`check_limits` (shape (5,));
     ``work`` is (5, 2N) scratch, ``nwork`` (7, max(N, P)) scratch, ``band`` (2N, 9).
     """
     dof = 2 * n
@@ -177,16 +222,14 @@ def gen_alpha_step(q, qd, qdd, t, dt, tension, follower, n, h, ea, ei, k0, dampi
         qdd[k] = a_new[k]
         if not (math.isfinite(q1k) and math.isfinite(qd[k])):
             return _NON_FINITE
-    for i in range(n):
-        if abs(q[2 * i + 1]) > max_disp:
-            return _TOO_LARGE
-    return it
+    code = check_limits(q, n, h, ea, limits)
+    return code if code < 0 else it
 
 
 @njit(cache=True)
 def run_steps(tensions, q, qd, qdd, t0, dt, follower, n, h, ea, ei, k0, damping, mass, rotary,
               load, drag, inertia, added, omega, phase, amplitude, hor, ver, alpha_m, alpha_f,
-              beta, gamma, tol, max_iter, max_disp, e, outer_diameter, ghost_ratio, work, nwork, band,
+              beta, gamma, tol, max_iter, limits, e, outer_diameter, ghost_ratio, work, nwork, band,
               profile, record, totals):
     """Run len(tensions) steps, writing one row of RECORD_COLUMNS per step into ``record``
     and, when ``totals`` has rows, the total stress at every node (S, N + 1) into it.
@@ -198,7 +241,7 @@ def run_steps(tensions, q, qd, qdd, t0, dt, follower, n, h, ea, ei, k0, damping,
         t = t0 + s * dt
         code = gen_alpha_step(q, qd, qdd, t, dt, tensions[s], follower, n, h, ea, ei, k0,
                               damping, mass, rotary, load, drag, inertia, added, omega, phase,
-                              hor, ver, alpha_m, alpha_f, beta, gamma, tol, max_iter, max_disp, work,
+                              hor, ver, alpha_m, alpha_f, beta, gamma, tol, max_iter, limits, work,
                               nwork, band)
         if code < 0:
             return s, iters, code
@@ -271,6 +314,7 @@ class Stepper:
         self._nwork = np.zeros((7, max(n, params.wave_components)))
         self._band = np.zeros((2 * n, 2 * HALF_BANDWIDTH + 1))
         self._profile = np.zeros((3, n + 1))
+        self._make_limits()
         self.reset(params.wave_seed)
 
     # ---- state ----------------------------------------------------------------------------
@@ -298,6 +342,7 @@ class Stepper:
         self.iterations = 0
         self.status = "running"
         self.message = ""
+        self._energy_ref: float | None = None
         self.qdd = self.acceleration(self.q, self.qd, self.time, self.tension)
 
     def set_state(self, q: np.ndarray, qd: np.ndarray, *, time: float = 0.0) -> None:
@@ -305,6 +350,7 @@ class Stepper:
         self.q = np.array(q, dtype=float)
         self.qd = np.array(qd, dtype=float)
         self.time = float(time)
+        self._energy_ref = None
         self.qdd = self.acceleration(self.q, self.qd, self.time, self.tension)
 
     def update(self, **changes) -> None:
@@ -323,6 +369,8 @@ class Stepper:
         old = self.params
         self.params = old.replace(**changes)  # validates
         self.beam = Beam.from_parameters(self.params)
+        self._make_limits()
+        self._energy_ref = None
         if any(getattr(old, k) != getattr(self.params, k)
                for k in ("significant_wave_height", "wave_seed")):
             self._make_waves()
@@ -365,8 +413,21 @@ class Stepper:
                 p.bending_stiffness, b.base_stiffness, b.damping, b.mass, b.rotary, b.load,
                 b.drag, b.inertia, b.added)
 
-    def _tolerance(self) -> tuple[float, int, float]:
-        return 1e-10 * self.params.length, 30, self.params.length
+    def _tolerance(self) -> tuple[float, int]:
+        return 1e-10 * self.params.length, 30
+
+    def _make_limits(self) -> None:
+        """Physical bounds checked after every step (see :func:`check_limits`)."""
+        p = self.params
+        self._limits = np.zeros(5)
+        self._limits[LIMIT_DISPLACEMENT] = p.length
+        self._limits[LIMIT_STRAIN] = p.divergence_strain_factor * p.yield_stress / p.youngs_modulus
+        # the Euler load of the whole tendon pinned at both ends: a tendon with no lateral support
+        # between its ends cannot carry more (a clamped-free column under its own weight buckles
+        # at 7.84 EI/L^2 of total weight, below this)
+        self._limits[LIMIT_COMPRESSION] = math.pi**2 * p.bending_stiffness / p.length**2
+        self._limits[LIMIT_HALF_DIAMETER] = 0.5 * p.outer_diameter
+        self._limits[LIMIT_GHOST] = self.beam.ghost_ratio
 
     def advance(self, tensions: np.ndarray | float, steps: int | None = None, *,
                 stress_history: np.ndarray | None = None) -> np.ndarray:
@@ -399,6 +460,8 @@ class Stepper:
         if not np.all(np.isfinite(tensions)):
             raise ValueError("tensions must be finite [N]")
         record = np.zeros((tensions.shape[0], len(RECORD_COLUMNS)))
+        if np.any(tensions != self.tension):
+            self._energy_ref = None  # an input: the energy may change
         p, b = self.params, self.beam
         if stress_history is None:
             totals = np.zeros((0, p.nodes + 1))
@@ -407,11 +470,11 @@ class Stepper:
         else:
             totals = stress_history
         am, af, beta, gamma = self._alpha
-        tol, max_iter, max_disp = self._tolerance()
+        tol, max_iter = self._tolerance()
         done, iters, code = run_steps(
             tensions, self.q, self.qd, self.qdd, self.time, p.time_step, *self._model_args(),
             self.waves.omega, self.waves.phase, self.waves.amplitude, self._hor,
-            self._ver, am, af, beta, gamma, tol, max_iter, max_disp, p.youngs_modulus,
+            self._ver, am, af, beta, gamma, tol, max_iter, self._limits, p.youngs_modulus,
             p.outer_diameter, b.ghost_ratio, self._work, self._nwork, self._band, self._profile,
             record, totals)
         t_start = self.time
@@ -420,6 +483,8 @@ class Stepper:
         self.time = t_start + done * p.time_step
         if done:
             self.tension = float(tensions[done - 1])
+        if code == 0 and done and not self._energy_ok():
+            code = _ENERGY_GROWTH
         if code < 0:
             self._fail(code)
             err = SimulationError(f"{self.message} at t = {self.time:.6g} s")
@@ -441,20 +506,44 @@ class Stepper:
         if tension is not None:
             if not math.isfinite(tension):
                 raise ValueError(f"tension = {tension!r} is not finite [N]")
+            if tension != self.tension:
+                self._energy_ref = None  # an input: the energy may change
             self.tension = float(tension)
         p = self.params
         am, af, beta, gamma = self._alpha
-        tol, max_iter, max_disp = self._tolerance()
+        tol, max_iter = self._tolerance()
         code = gen_alpha_step(
             self.q, self.qd, self.qdd, self.time, p.time_step, self.tension, *self._model_args(),
             self.waves.omega, self.waves.phase, self._hor, self._ver, am, af, beta,
-            gamma, tol, max_iter, max_disp, self._work, self._nwork, self._band)
+            gamma, tol, max_iter, self._limits, self._work, self._nwork, self._band)
+        if code >= 0:
+            self.steps += 1
+            self.iterations += code
+            self.time += p.time_step
+            if self.steps % ENERGY_CHECK_STEPS == 0 and not self._energy_ok():
+                code = _ENERGY_GROWTH
         if code < 0:
             self._fail(code)
             raise SimulationError(f"{self.message} at t = {self.time:.6g} s")
-        self.steps += 1
-        self.iterations += code
-        self.time += p.time_step
+
+    def _energy_ok(self) -> bool:
+        """False if the energy grew while nothing put energy in (calm sea, same tension).
+
+        The measure is the energy above the static equilibrium under the current tension (the
+        potential's minimum), referred to its value at the first check after the inputs last
+        changed. Drag and numerical damping only remove energy, so growth beyond twice the
+        reference plus a floor (a stretch of 1e-6 L) cannot come from the physics, only from a
+        diverging solution.
+        """
+        p = self.params
+        if self.waves.variance > 0.0 or p.tension_direction == "follower":
+            return True  # waves put energy in; a follower load is not conservative
+        floor = 0.5 * p.axial_stiffness * p.length * 1e-12
+        if self._energy_ref is None:  # first check at these inputs: the reference
+            self._energy_min = self._potential(static_equilibrium(self.beam, self.tension))
+            self._energy_ref = max(self.energy() - self._energy_min, 0.0)
+            return True
+        return self.energy() - self._energy_min <= 2.0 * self._energy_ref + floor
 
     def _check_running(self) -> None:
         if self.status != "running":
@@ -483,6 +572,20 @@ class Stepper:
         axial, bending, total = self.stresses()
         return float(axial[np.argmax(np.abs(axial))]), float(bending.max()), float(total.max())
 
+    def utilisation(self) -> tuple[float, float]:
+        """(largest utilisation, least axial force) over the length now.
+
+        Returns
+        -------
+        utilisation : float
+            Max total stress / ``params.allowable_stress`` [-].
+        min_axial_force : float
+            Least axial force EA (u' + v'^2/2) [N] (negative: compression).
+        """
+        axial, _, total = self.stresses()
+        p = self.params
+        return float(total.max()) / p.allowable_stress, float(axial.min()) * p.area
+
     @property
     def wave_elevation(self) -> float:
         """Surface elevation above the anchor now [m]."""
@@ -495,7 +598,13 @@ class Stepper:
         v = np.concatenate(([0.0], self.q[1::2]))
         return self.beam.x + u, v
 
+    def _potential(self, q: np.ndarray) -> float:
+        """Elastic energy minus the work of the dead-load tension and the static loads [J]."""
+        return (self.beam.strain_energy(q) - self.tension * float(q[-2])
+                - float(self.beam.load @ q))
+
     def energy(self) -> float:
-        """Kinetic plus elastic energy minus the potential of a constant dead-load tension [J]."""
-        return (self.beam.kinetic_energy(self.qd) + self.beam.strain_energy(self.q)
-                - self.tension * float(self.q[-2]))
+        """Kinetic (with the added mass of the water) plus potential energy [J]: elastic, minus
+        the work of a constant dead-load tension and of weight and buoyancy."""
+        added = 0.5 * float(np.sum(self.beam.added * self.qd[1::2] ** 2))
+        return self.beam.kinetic_energy(self.qd) + added + self._potential(self.q)

@@ -8,7 +8,12 @@ from typing import Any, Iterable
 from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescriptor
 from rclpy.node import Node
 
-from ..model.parameters import SPEC_BY_NAME, Spec
+from ..model.parameters import NODE_ONLY, SPEC_BY_NAME, ParameterError, Spec
+from ..model.presets import CONTROLLER_ONLY
+
+#: Every parameter name of the package's nodes: a parameter file may carry any of them (one
+#: preset file serves all nodes), and any other name is a typo that must not pass silently.
+KNOWN_NAMES = frozenset(SPEC_BY_NAME) | frozenset(NODE_ONLY) | frozenset(CONTROLLER_ONLY)
 
 
 def descriptor(spec: Spec, *, read_only: bool | None = None) -> ParameterDescriptor:
@@ -36,11 +41,58 @@ def ros_value(spec: Spec, value: Any) -> Any:
     return spec.kind(value)
 
 
-def declare_specs(node: Node, names: Iterable[str], defaults: dict[str, Any]) -> dict[str, Any]:
-    """Declare ``names`` with defaults (overridden by --params-file / -p); return their values."""
+def declare_specs(node: Node, names: Iterable[str], defaults: dict[str, Any], *,
+                  writable: Iterable[str] = ()) -> dict[str, Any]:
+    """Declare ``names`` with defaults (overridden by --params-file / -p); return their values.
+
+    Parameters that are not live are read-only, except those in ``writable``.
+    """
     out = {}
+    writable = set(writable)
     for name in names:
         spec = SPEC_BY_NAME[name]
-        value = node.declare_parameter(name, ros_value(spec, defaults[name]), descriptor(spec)).value
-        out[name] = value
+        d = descriptor(spec, read_only=False if name in writable else None)
+        out[name] = node.declare_parameter(name, ros_value(spec, defaults[name]), d).value
     return out
+
+
+def refuse_unknown_overrides(node: Node) -> None:
+    """Raise :class:`ParameterError` if -p or --params-file gave a name no node of ours knows.
+
+    (rclpy ignores overrides of undeclared parameters without a word.)
+    """
+    unknown = sorted(name for name in node._parameter_overrides  # the overrides rclpy parsed
+                     if name not in KNOWN_NAMES and name != "use_sim_time"
+                     and not name.startswith("qos_overrides."))
+    if unknown:
+        raise ParameterError(f"unknown parameter(s) {', '.join(map(repr, unknown))} "
+                             f"(from -p or --params-file); known: {', '.join(sorted(KNOWN_NAMES))}")
+
+
+def params_file_error(args: list[str] | None) -> str | None:
+    """One line saying what is wrong with a ``--params-file`` in ``args``, or None.
+
+    Checked before ``rclpy.init``, whose parser would answer with a multi-line C trace.
+    """
+    import yaml
+
+    args = list(args or [])
+    for k, arg in enumerate(args[:-1]):
+        if arg != "--params-file":
+            continue
+        path = args[k + 1]
+        try:
+            with open(path, encoding="utf-8") as fh:
+                doc = yaml.safe_load(fh)
+        except OSError as err:
+            return f"--params-file {path}: cannot read it ({err.strerror})"
+        except yaml.YAMLError as err:
+            mark = getattr(err, "problem_mark", None)
+            where = f" at line {mark.line + 1}" if mark else ""
+            return f"--params-file {path}: not valid YAML{where} ({getattr(err, 'problem', err)})"
+        sections = doc.items() if isinstance(doc, dict) else []
+        if not sections or any(not isinstance(v, dict) or not isinstance(
+                v.get("ros__parameters"), dict) for _, v in sections):
+            return (f"--params-file {path}: expected '<node name>: ros__parameters: "
+                    "{name: value, ...}' sections")
+    return None

@@ -6,6 +6,14 @@ Publishes (relative names, so namespaces and remaps work): ``tip_displacement``
 ``tether_shape`` (nav_msgs/Path), and ``/clock`` (when ``publish_clock``) and ``/diagnostics``.
 Subscribes ``tension_command`` (std_msgs/Float64 [N]). Services ``reset`` (std_srvs/Trigger) and
 ``pause`` (std_srvs/SetBool).
+
+Safety (what any node on the graph can and cannot do): a command outside [tension_min,
+tension_max] or not finite is refused; the limits are read-only unless ``allow_live_limits``
+was set at start-up; the applied tension follows commands through
+:class:`~tlp_tether_sim.control.guard.TensionGuard` (slew limit, stress and unloading guard).
+A solution that leaves the physics (strain, buckling, energy, non-finite) stops the run before
+anything is published, with ERROR on ``/diagnostics``, until ``reset``. Stepping is paced by
+:class:`~tlp_tether_sim.pacing.Pacer`: bounded work per callback, backlog dropped and counted.
 """
 
 from __future__ import annotations
@@ -18,7 +26,8 @@ from typing import Any
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from geometry_msgs.msg import PoseStamped, Vector3Stamped
 from nav_msgs.msg import Path
-from rcl_interfaces.msg import FloatingPointRange, ParameterDescriptor, SetParametersResult
+from rcl_interfaces.msg import (FloatingPointRange, IntegerRange, ParameterDescriptor,
+                                SetParametersResult)
 from rclpy.clock import Clock, ClockType
 from rclpy.exceptions import ParameterException
 from rclpy.node import Node
@@ -29,14 +38,17 @@ from rosgraph_msgs.msg import Clock as ClockMsg
 from std_msgs.msg import Float64
 from std_srvs.srv import SetBool, Trigger
 
+from ..control.guard import TensionGuard
 from ..model import ParameterError, SimulationError, Stepper, TetherParameters
 from ..model.parameters import SPECS
 from ..model.presets import PRESETS, load_preset
-from .ros_parameters import declare_specs
+from ..pacing import Pacer
+from .ros_parameters import declare_specs, refuse_unknown_overrides
 from .spin import spin_node
 from .ros_time import to_msg
 
 TICK_PERIOD = 0.005  # s of wall time between pacing callbacks
+LIMITS = ("tension_min", "tension_max")
 
 
 def _float_range(low: float, high: float) -> list[FloatingPointRange]:
@@ -52,8 +64,14 @@ class Simulator(Node):
             "preset", "tether", ParameterDescriptor(
                 description=f"Preset loaded for the defaults: {', '.join(PRESETS)}",
                 read_only=True)).value
+        self.allow_live_limits = self.declare_parameter(
+            "allow_live_limits", False, ParameterDescriptor(
+                description="Let tension_min and tension_max change while running (else they "
+                            "are fixed at start-up, so no other node can lift them)",
+                read_only=True)).value
         defaults = load_preset(preset).to_dict()
-        values = declare_specs(self, [s.name for s in SPECS], defaults)
+        values = declare_specs(self, [s.name for s in SPECS], defaults,
+                               writable=LIMITS if self.allow_live_limits else ())
         self.params = TetherParameters(**values)  # refuses bad values with the reason
 
         node_params = (
@@ -65,13 +83,17 @@ class Simulator(Node):
              _float_range(0.0, 1.0e6), False),
             ("diagnostics_rate", 1.0, "Rate of /diagnostics in wall time [Hz]",
              _float_range(1.0e-2, 100.0), True),
-            ("max_steps_per_tick", 2000, "Most steps taken in one pacing callback [-]", None, True),
+            ("tick_budget", 0.05, "Most wall time one pacing callback spends stepping, so "
+             "services and diagnostics stay responsive [s]", _float_range(1.0e-3, 0.1), True),
         )
         for name, default, text, rng, ro in node_params:
             d = ParameterDescriptor(description=text, read_only=ro)
             if rng:
                 d.floating_point_range = rng
             self.declare_parameter(name, default, d)
+        self.declare_parameter("max_steps_per_tick", 2000, ParameterDescriptor(
+            description="Most steps taken in one pacing callback [-]", read_only=True,
+            integer_range=[IntegerRange(from_value=1, to_value=1000000, step=1)]))
         self.declare_parameter("publish_clock", False, ParameterDescriptor(
             description="Publish /clock so other nodes can run on sim time (use_sim_time)",
             read_only=True))
@@ -79,12 +101,18 @@ class Simulator(Node):
             description="Frame of the published vectors and shape (REP-103: z up, x downwave)",
             read_only=True))
         self._frame = self.get_parameter("frame_id").value
+        refuse_unknown_overrides(self)
 
         self.stepper = Stepper(self.params)
-        self.tension_now = self.params.tension
+        self.guard = TensionGuard(self.params)
+        self.command = self.params.tension  # last good command [N]
         self.paused = False
         self.refused_commands = 0
-        self.overruns = 0
+        self.peak_utilisation = 0.0     # since start or reset
+        self._window_utilisation = 0.0  # since the last diagnostics
+        self.pacer = Pacer(self.params.time_step,
+                           budget=float(self.get_parameter("tick_budget").value),
+                           max_steps=int(self.get_parameter("max_steps_per_tick").value))
 
         # one profile per entity: rclpy writes the QoS overrides into the profile it is given
         qos = lambda: QoSProfile(depth=10)  # noqa: E731
@@ -110,7 +138,7 @@ class Simulator(Node):
 
         self._apply_rates()
         self._steady = Clock(clock_type=ClockType.STEADY_TIME)
-        self._anchor()
+        self.pacer.anchor(self.stepper.time)
         self._window = (time.monotonic(), self.stepper.time)
         self._achieved = 0.0
         self.create_timer(TICK_PERIOD, self._tick, clock=self._steady)
@@ -119,56 +147,47 @@ class Simulator(Node):
         self.get_logger().info(
             f"preset '{preset}': L = {self.params.length:g} m, N = {self.params.nodes}, "
             f"dt = {self.params.time_step:g} s, Hs = {self.params.significant_wave_height:g} m, "
-            f"T = {self.tension_now:.6g} N, real_time_factor = {self.rtf:g}")
+            f"T = {self.command:.6g} N in [{self.params.tension_min:.6g}, "
+            f"{self.params.tension_max:.6g}] N, slew <= {self.params.tension_rate_limit:.3g} N/s, "
+            f"utilisation trip {self.params.utilisation_trip:g}, "
+            f"real_time_factor = {self.rtf:g}")
 
     # ---- pacing -------------------------------------------------------------------------------
-    def _anchor(self) -> None:
-        """Tie the current sim time to the current wall time (after start, reset, resume...)."""
-        self._wall0 = time.monotonic()
-        self._sim0 = self.stepper.time
+    @property
+    def overruns(self) -> int:
+        """Pacing callbacks that fell behind (their backlog was dropped)."""
+        return self.pacer.overruns
 
     def _apply_rates(self) -> None:
         dt = self.params.time_step
         self.rtf = float(self.get_parameter("real_time_factor").value)
+        self.pacer.real_time_factor = self.rtf
         self._every = max(1, int(round(1.0 / (self.get_parameter("publish_rate").value * dt))))
         rate = self.get_parameter("shape_rate").value
         self._shape_every = max(1, int(round(1.0 / (rate * dt)))) if rate > 0 else 0
-        self._max_steps = int(self.get_parameter("max_steps_per_tick").value)
 
     def _tick(self) -> None:
         if self.paused or self.stepper.status != "running":
             return
-        dt = self.params.time_step
-        if self.rtf > 0.0:
-            target = self._sim0 + (time.monotonic() - self._wall0) * self.rtf
-            due = int(math.floor((target - self.stepper.time) / dt + 1e-9))
-            if due > self._max_steps or (due - 1) * dt > 0.5 * self.rtf:
-                # cannot keep up: say so, drop the backlog rather than burst to catch up
-                self.overruns += 1
-                due = min(due, self._max_steps)
-                self._advance(due)
-                self._anchor()
-                return
-            self._advance(due)
-        else:
-            deadline = time.monotonic() + 0.02
-            while time.monotonic() < deadline and self.stepper.status == "running":
-                self._advance(10)
-        if self.pub_clock is not None:
+        if self.pacer.run(self.stepper.time, self._step_once) and self.pub_clock is not None:
             self.pub_clock.publish(ClockMsg(clock=to_msg(self.stepper.time)))
 
-    def _advance(self, steps: int) -> None:
-        for _ in range(steps):
-            try:
-                self.stepper.step(self.tension_now)
-            except SimulationError as err:
-                self._report_failure(str(err))
-                return
-            n = self.stepper.steps
-            if n % self._every == 0:
-                self._publish()
-            if self._shape_every and n % self._shape_every == 0:
-                self._publish_shape()
+    def _step_once(self) -> bool:
+        """One guarded step, then the outputs that are due; False once the solution failed."""
+        s = self.stepper
+        utilisation, low = s.utilisation()
+        self.peak_utilisation = max(self.peak_utilisation, utilisation)
+        self._window_utilisation = max(self._window_utilisation, utilisation)
+        try:
+            s.step(self.guard.next(self.command, utilisation, low))
+        except SimulationError as err:
+            self._report_failure(str(err))
+            return False
+        if s.steps % self._every == 0:
+            self._publish()
+        if self._shape_every and s.steps % self._shape_every == 0:
+            self._publish_shape()
+        return True
 
     def _report_failure(self, text: str) -> None:
         self.get_logger().error(f"simulation stopped: {text}; publishing stops until 'reset'")
@@ -213,9 +232,19 @@ class Simulator(Node):
         self._window = (now, self.stepper.time)
         st = DiagnosticStatus(name=f"{self.get_fully_qualified_name()}: tether simulation",
                               hardware_id=self.get_parameter("preset").value)
-        s = self.stepper
+        s, p = self.stepper, self.params
+        utilisation, self._window_utilisation = self._window_utilisation, 0.0
+        over_yield = utilisation * p.allowable_stress > p.yield_stress
         if s.status != "running":
             st.level, st.message = DiagnosticStatus.ERROR, f"diverged: {s.message}; call reset"
+        elif over_yield:
+            st.level, st.message = DiagnosticStatus.ERROR, (
+                f"stress above the yield stress: utilisation {utilisation:.3g} "
+                f"(yield at {p.yield_stress / p.allowable_stress:.3g})")
+        elif utilisation > 1.0:
+            st.level, st.message = DiagnosticStatus.WARN, (
+                f"utilisation {utilisation:.3g} > 1: stress above the allowable "
+                f"{p.allowable_stress / 1e6:.4g} MPa")
         elif self.paused:
             st.level, st.message = DiagnosticStatus.OK, "paused"
         elif self.rtf > 0 and self._achieved < 0.9 * self.rtf:
@@ -229,7 +258,13 @@ class Simulator(Node):
             "sim_time_s": f"{s.time:.6f}", "target_real_time_factor": f"{self.rtf:g}",
             "achieved_real_time_factor": f"{self._achieved:.4g}", "overruns": str(self.overruns),
             "steps": str(s.steps), "newton_iterations_per_step": f"{per_step:.3g}",
-            "tension_n": f"{s.tension:.6g}", "refused_commands": str(self.refused_commands),
+            "tension_n": f"{s.tension:.6g}", "tension_command_n": f"{self.command:.6g}",
+            "refused_commands": str(self.refused_commands),
+            "rate_limited_steps": str(self.guard.counters.rate_limited),
+            "stress_limited_steps": str(self.guard.counters.stress_limited),
+            "unloading_limited_steps": str(self.guard.counters.unloading_limited),
+            "utilisation": f"{utilisation:.4g}", "peak_utilisation": f"{self.peak_utilisation:.4g}",
+            "dropped_steps": str(self.pacer.dropped_steps),
             "status": s.status, "paused": str(self.paused).lower(),
         }
         st.values = [KeyValue(key=k, value=v) for k, v in values.items()]
@@ -239,7 +274,7 @@ class Simulator(Node):
 
     # ---- inputs -------------------------------------------------------------------------------
     def _command_error(self, value: float) -> str | None:
-        p = self.stepper.params
+        p = self.params
         if not math.isfinite(value):
             return f"tension command {value!r} is not finite"
         if not p.tension_min <= value <= p.tension_max:
@@ -251,15 +286,17 @@ class Simulator(Node):
         error = self._command_error(msg.data)
         if error:
             self.refused_commands += 1
-            self.get_logger().warning(f"{error}; keeping {self.tension_now:.6g} N",
+            self.get_logger().warning(f"{error}; keeping {self.command:.6g} N",
                                       throttle_duration_sec=2.0)
             return
-        self.tension_now = float(msg.data)
+        self.command = float(msg.data)
 
     def _on_reset(self, request: Trigger.Request, response: Trigger.Response) -> Trigger.Response:
         self.stepper.reset()
-        self.tension_now = self.stepper.tension
-        self._anchor()
+        self.command = self.stepper.tension
+        self.guard.reset(self.command)
+        self.peak_utilisation = 0.0
+        self.pacer.anchor(self.stepper.time)
         self._window = (time.monotonic(), 0.0)
         response.success = True
         response.message = f"reset to t = 0 (seed {self.stepper.params.wave_seed})"
@@ -269,39 +306,44 @@ class Simulator(Node):
     def _on_pause(self, request: SetBool.Request, response: SetBool.Response) -> SetBool.Response:
         self.paused = bool(request.data)
         if not self.paused:
-            self._anchor()
+            self.pacer.anchor(self.stepper.time)
         response.success = True
         response.message = "paused" if self.paused else "running"
         return response
 
     # ---- parameters ---------------------------------------------------------------------------
     def _validate_parameters(self, params: list[Parameter]) -> SetParametersResult:
+        """Refuse a set of changes as a whole if any value is bad or would leave the state
+        inconsistent (a limit that excludes the tension now applied or commanded)."""
         if not hasattr(self, "stepper"):  # declarations at start-up: checked as a whole then
             return SetParametersResult(successful=True)
         changes = {p.name: p.value for p in params if p.name in self.params.to_dict()}
         try:
-            candidate = self.stepper.params.replace(**changes)
+            candidate = self.params.replace(**changes)
         except ParameterError as err:
             return SetParametersResult(successful=False, reason=str(err))
-        if "tension" in changes and not (
-                math.isfinite(candidate.tension)
-                and candidate.tension_min <= candidate.tension <= candidate.tension_max):
-            return SetParametersResult(successful=False, reason=(
-                f"tension = {candidate.tension!r} N must be finite and within "
-                f"[{candidate.tension_min:.6g}, {candidate.tension_max:.6g}] N"))
+        if any(name in changes for name in LIMITS):
+            for what, value in (("applied tension", self.stepper.tension),
+                                ("tension command", self.command)):
+                if not candidate.tension_min <= value <= candidate.tension_max:
+                    return SetParametersResult(successful=False, reason=(
+                        f"the {what} {value:.6g} N would be outside the new limits "
+                        f"[{candidate.tension_min:.6g}, {candidate.tension_max:.6g}] N"))
         return SetParametersResult(successful=True)
 
     def _apply_parameters(self, params: list[Parameter]) -> None:
         model = {p.name: p.value for p in params if p.name in self.params.to_dict()}
         if model:
-            self.stepper.update(**model)
-            self.params = self.stepper.params
+            self.params = self.params.replace(**model)
+            physics = {k: v for k, v in model.items() if k not in LIMITS}
+            if physics:
+                self.stepper.update(**physics)
             if "tension" in model:
-                self.tension_now = float(model["tension"])
+                self.command = float(model["tension"])
             self.get_logger().info("applied " + ", ".join(f"{k} = {v}" for k, v in model.items()))
         if any(p.name in ("real_time_factor", "publish_rate", "shape_rate") for p in params):
             self._apply_rates()
-            self._anchor()
+            self.pacer.anchor(self.stepper.time)
 
 
 def main(args: list[str] | None = None) -> int:

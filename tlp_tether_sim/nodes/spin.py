@@ -9,13 +9,20 @@ import rclpy
 from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 
+from .ros_parameters import params_file_error
+
 
 def spin_node(factory: Callable[[], Node], args: list[str] | None, *, name: str,
               errors: tuple[type[BaseException], ...] = ()) -> int:
-    """Create the node with ``factory`` and spin it; 1 (with the reason) on a start-up error.
+    """Create the node with ``factory`` and spin it; 2 (with the reason, one line) on bad
+    start-up input.
 
     A node with a ``close()`` method (the recorder) has it called before it is destroyed.
     """
+    problem = params_file_error(sys.argv if args is None else args)
+    if problem:
+        print(f"{name}: {problem}", file=sys.stderr)
+        return 2
     rclpy.init(args=args)
     node = None
     code = 0
@@ -26,7 +33,7 @@ def spin_node(factory: Callable[[], Node], args: list[str] | None, *, name: str,
         pass
     except errors as err:
         print(f"{name}: {err}", file=sys.stderr)
-        code = 1
+        code = 2
     finally:
         if node is not None:
             close = getattr(node, "close", None)

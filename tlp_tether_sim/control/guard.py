@@ -1,0 +1,152 @@
+"""Command guard: what an outside tension command may do to the tendon (no rclpy).
+
+A command has already been checked against [tension_min, tension_max] (finite, in range). The
+guard then turns the commanded tension into the tension applied at each step:
+
+1. **Slew limit**: the applied tension moves towards the command at most at
+   ``tension_rate_limit`` [N/s], as a real tensioner does. A square wave at the first axial mode
+   (5 Hz on the 260 m tether) then becomes a small triangle wave instead of a resonant hammer.
+2. **Stress guard**: a rise is limited so that the utilisation cannot exceed
+   ``utilisation_trip``, and a fall so that the axial force cannot fall below zero anywhere
+   (unloading). The bound is the superposition of linear step responses. The guard measures
+   the model's own response to a small step dT in end tension (calm sea, same mesh and step):
+   the axial stress anywhere rises by at most ``rise`` dT/A and falls by at most ``fall`` dT/A
+   over four periods of the first axial mode. (A continuous rod gives 2 and 0; the discrete
+   lattice rings above its front, 2.7-2.9 and 0.6-0.8 on the 260 m tether.) The future peak
+   utilisation is then at most the peak of the last window (which holds the free oscillation
+   already there) plus, for every change made within that window, ``rise`` |dT| for a rise and
+   ``fall`` |dT| for a fall, over A sigma_allow; the least axial force mirrors it. The window
+   is four periods of the first axial mode (at least two steps).
+
+Waves raise the stress on their own; the guard only stops a command from adding to it.
+"""
+
+from __future__ import annotations
+
+import math
+from collections import deque
+from dataclasses import dataclass
+
+from ..model.beam import first_axial_omega
+from ..model.parameters import TetherParameters
+
+#: Periods of the first axial mode in the guard's window and in the step-response measurement.
+WINDOW_PERIODS = 4.0
+#: How long the peak utilisation and the least axial force are held [s]: a free oscillation of
+#: several modes beats, so its peak over a few periods is not its peak over the future.
+PEAK_HOLD = 10.0
+
+
+def step_response_bounds(params: TetherParameters, steps: int) -> tuple[float, float]:
+    """Largest rise and fall of the axial stress anywhere after a small step in end tension.
+
+    Parameters
+    ----------
+    params : TetherParameters
+        The model (mesh, time step, tension); run here in a calm sea.
+    steps : int
+        Steps to follow the response.
+
+    Returns
+    -------
+    rise, fall : float
+        max over nodes and time of +/- (sigma_a(t) - sigma_a(0)) / (dT / A) [-]; ``rise`` is
+        at least 1 (the static change).
+    """
+    from ..model.stepper import Stepper
+
+    p = params.replace(significant_wave_height=0.0)
+    s = Stepper(p)
+    before = s.stresses()[0]
+    d_t = 1e-3 * max(p.tension, 1e-3 * p.tension_max, 1.0)
+    rise = fall = 0.0
+    for _ in range(steps):
+        s.step(p.tension + d_t)
+        change = (s.stresses()[0] - before) * p.area / d_t
+        rise, fall = max(rise, float(change.max())), max(fall, float(-change.min()))
+    return max(rise, 1.0), fall
+
+
+@dataclass
+class GuardCounters:
+    """Steps in which each limit acted since the last reset."""
+
+    rate_limited: int = 0
+    stress_limited: int = 0
+    unloading_limited: int = 0
+
+
+class TensionGuard:
+    """Applied end tension from commands: slew limit, then the stress and unloading guard.
+
+    Parameters
+    ----------
+    params : TetherParameters
+        Uses ``tension`` (initial applied tension [N]), ``tension_rate_limit`` [N/s],
+        ``utilisation_trip`` [-], ``allowable_stress`` [Pa], ``area`` [m^2], ``time_step`` [s].
+    """
+
+    def __init__(self, params: TetherParameters) -> None:
+        self.rate_step = params.tension_rate_limit * params.time_step  # [N per step]
+        self.trip = params.utilisation_trip
+        # utilisation per newton of end tension, for the bound on a rise
+        self.per_newton = 1.0 / (params.area * params.allowable_stress)
+        period = 2.0 * math.pi / first_axial_omega(params)
+        self.window = max(2, int(math.ceil(WINDOW_PERIODS * period / params.time_step)))
+        self.rise, self.fall = step_response_bounds(params, self.window)
+        self._dt = params.time_step
+        self.reset(params.tension)
+
+    def reset(self, tension: float) -> None:
+        """Start again from ``tension`` [N] with empty windows and zero counters."""
+        self.applied = float(tension)
+        self.counters = GuardCounters()
+        hold = max(self.window, int(math.ceil(PEAK_HOLD / self._dt)))
+        self._peak: deque[float] = deque(maxlen=hold)     # utilisation per step
+        self._low: deque[float] = deque(maxlen=hold)      # least axial force [N]
+        self._rises: deque[float] = deque(maxlen=self.window)    # rise per step [N]
+        self._falls: deque[float] = deque(maxlen=self.window)    # fall per step [N]
+        self.limited = False
+
+    def next(self, command: float, utilisation: float, min_axial_force: float) -> float:
+        """Tension to apply in the next step [N].
+
+        Parameters
+        ----------
+        command : float
+            Requested tension [N] (finite, within the command limits).
+        utilisation : float
+            Largest total stress over the length now, over the allowable [-].
+        min_axial_force : float
+            Least axial force over the length now [N] (negative: compression).
+        """
+        self._peak.append(utilisation)
+        self._low.append(min_axial_force)
+        delta = command - self.applied
+        if abs(delta) > self.rate_step:
+            delta = math.copysign(self.rate_step, delta)
+            self.counters.rate_limited += 1
+        rises, falls = sum(self._rises), sum(self._falls)
+        # bounds on the future peak utilisation and least axial force from what is committed
+        high = max(self._peak) + self.per_newton * (self.rise * rises + self.fall * falls)
+        low = min(self._low) - (self.fall * rises + self.rise * falls)
+        self.limited = False
+        if delta > 0.0:
+            allowed = min(max(self.trip - high, 0.0) / (self.rise * self.per_newton),
+                          max(low, 0.0) / max(self.fall, 1e-12))
+            if delta > allowed:
+                delta = allowed
+                self.counters.stress_limited += 1
+                self.limited = True
+        elif delta < 0.0:
+            allowed = min(max(low, 0.0) / self.rise,
+                          max(self.trip - high, 0.0) / max(self.fall * self.per_newton, 1e-300))
+            if -delta > allowed:
+                delta = -allowed
+                self.counters.unloading_limited += 1
+                self.limited = True
+        self._rises.append(max(delta, 0.0))
+        self._falls.append(max(-delta, 0.0))
+        self.applied += delta
+        return self.applied
+
