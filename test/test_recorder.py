@@ -70,22 +70,27 @@ def test_every_message_is_in_the_bag_after_a_signal(tmp_path, storage, sig):
     assert f"{n_tension + n_tip} messages" in out
 
 
-def test_refuses_to_overwrite_unless_told(tmp_path):
-    bag = tmp_path / "exists"
-    bag.mkdir()
-    (bag / "keep.txt").write_text("precious")
-    proc = _start("/rec_ow", bag)
+def test_overwrite_replaces_only_a_bag_this_recorder_wrote(tmp_path):
+    foreign = tmp_path / "exists"
+    foreign.mkdir()
+    (foreign / "keep.txt").write_text("precious")
+    proc = _start("/rec_ow", foreign)
     out, _ = proc.communicate(timeout=60)
-    assert proc.returncode == 1 and "exists" in out
-    assert (bag / "keep.txt").read_text() == "precious"
-    proc = _start("/rec_ow", bag, "-p", "overwrite:=true")
-    with ros_context() as (ctx, ex):
-        spin_for(ex, 2.0)
-    _stop(proc)
-    assert proc.returncode == 0
-    assert not (bag / "keep.txt").exists()
-    with Reader(bag) as reader:
-        assert reader.message_count == 0
+    assert proc.returncode == 2 and "exists" in out
+    # overwrite:=true does not remove what the recorder did not write: it names what is there
+    proc = _start("/rec_ow", foreign, "-p", "overwrite:=true")
+    out, _ = proc.communicate(timeout=60)
+    assert proc.returncode == 2 and "keep.txt" in out and "not removing" in out
+    assert (foreign / "keep.txt").read_text() == "precious"
+    ours = tmp_path / "ours"
+    for _ in range(2):  # the second run replaces the first run's bag
+        proc = _start("/rec_ow", ours, "-p", "overwrite:=true")
+        with ros_context() as (ctx, ex):
+            spin_for(ex, 2.0)
+        _stop(proc)
+        assert proc.returncode == 0
+        with Reader(ours) as reader:
+            assert reader.message_count == 0
 
 
 def rclpy_node(ctx):

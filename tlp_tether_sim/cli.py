@@ -9,6 +9,7 @@ from __future__ import annotations
 import argparse
 import csv
 import json
+import math
 import sys
 from pathlib import Path
 from typing import Any, Sequence
@@ -23,6 +24,39 @@ from .model.presets import preset_path
 
 #: CSV column names: the record columns with their unit.
 CSV_COLUMNS = tuple(f"{c}_{u.replace('/', '_per_').lower()}" for c, u in zip(RECORD_COLUMNS, RECORD_UNITS))
+
+
+def _number(kind: type, *, low: float, high: float = math.inf, low_open: bool = False):
+    """An argparse ``type`` for a finite number in a range; argparse then exits 2 naming the
+    option, the value and the range."""
+    def convert(text: str):
+        try:
+            value = kind(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{text!r} is not a {kind.__name__}") from None
+        below = value <= low if low_open else value < low
+        if not math.isfinite(value) or below or value > high:
+            left = "(" if low_open else "["
+            right = ")" if math.isinf(high) else "]"
+            raise argparse.ArgumentTypeError(f"{text} is outside {left}{low:g}, {high:g}{right}")
+        return value
+    convert.__name__ = kind.__name__  # argparse names the type in its messages
+    return convert
+
+
+POSITIVE = _number(float, low=0.0, low_open=True)
+NON_NEGATIVE = _number(float, low=0.0)
+COUNT = _number(int, low=1)
+
+
+def output_file(path: Path, overwrite: bool) -> Path:
+    """Check that ``path`` can be written as a file: not a directory, not there unless
+    ``overwrite``. Raises :class:`ParameterError` (exit 2) otherwise."""
+    if path.is_dir():
+        raise ParameterError(f"--out {path} is a directory; give a file name")
+    if path.exists() and not overwrite:
+        raise ParameterError(f"--out {path} exists; pass --overwrite to replace it")
+    return path
 
 
 def parse_sets(items: Sequence[str]) -> dict[str, Any]:
@@ -51,7 +85,7 @@ def _add_model_options(p: argparse.ArgumentParser) -> None:
                    "(tether, lab_beam)")
     p.add_argument("--set", action="append", metavar="NAME=VALUE",
                    help="override a parameter by its YAML name, SI units (repeatable)")
-    p.add_argument("--nodes", type=int, help="shorthand for --set nodes=N")
+    p.add_argument("--nodes", type=COUNT, help="shorthand for --set nodes=N")
 
 
 def _json_safe(value: Any) -> Any:
@@ -132,6 +166,7 @@ def cmd_simulate(args: argparse.Namespace) -> int:
     from .control import make_law
 
     params = load_params(args)
+    output_file(args.out, args.overwrite)
     law = None
     if args.mode != "constant":
         law = make_law(args.mode, t0=params.tension, amplitude=args.amplitude,
@@ -187,10 +222,10 @@ def cmd_plot(args: argparse.Namespace) -> int:
 
 
 def _add_parallel_options(p: argparse.ArgumentParser) -> None:
-    p.add_argument("--seeds", type=int, default=3, help="random seas per case (default 3)")
-    p.add_argument("--duration", type=float, help="simulated seconds per run [s]")
+    p.add_argument("--seeds", type=COUNT, default=3, help="random seas per case (default 3)")
+    p.add_argument("--duration", type=POSITIVE, help="simulated seconds per run [s]")
     p.add_argument("--out", type=Path, default=Path("out"), help="output folder")
-    p.add_argument("--workers", type=int, help="local processes (default: all cores)")
+    p.add_argument("--workers", type=COUNT, help="local processes (default: all cores)")
     p.add_argument("--dask", metavar="ADDRESS", help="run on a Dask scheduler (tcp://host:8786)")
 
 
@@ -248,6 +283,22 @@ def cmd_sweep(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_bag_repair(args: argparse.Namespace) -> int:
+    from .bag import BagError, repair_bag
+
+    try:
+        res = repair_bag(args.bag)
+    except BagError as err:
+        raise ParameterError(str(err)) from None
+    topics = ", ".join(f"{t}: {n}" for t, n in res["topics"].items())
+    if res["repaired"]:
+        print(f"repaired {args.bag} ({res['storage']}): {res['messages']} messages recovered "
+              f"({topics}); the original file is kept as *.damaged")
+    else:
+        print(f"{args.bag} opens as it is ({res['messages']} messages); nothing to repair")
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="python -m tlp_tether_sim", description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -260,26 +311,33 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("modes", help="static stretch and natural frequencies")
     _add_model_options(p)
     p.add_argument("--json", action="store_true", help="machine-readable output")
-    p.add_argument("--count", type=int, default=5, help="frequencies to list of each kind")
+    p.add_argument("--count", type=COUNT, default=5, help="frequencies to list of each kind")
     p.set_defaults(func=cmd_modes)
 
     p = sub.add_parser("simulate", help="time history to CSV, as fast as possible")
     _add_model_options(p)
-    p.add_argument("--duration", type=float, required=True, help="simulated time [s]")
+    p.add_argument("--duration", type=POSITIVE, required=True, help="simulated time [s], > 0")
     p.add_argument("--out", type=Path, required=True, help="CSV file to write")
-    p.add_argument("--every", type=int, default=1, help="write every K-th step")
+    p.add_argument("--overwrite", action="store_true", help="replace an existing --out file")
+    p.add_argument("--every", type=COUNT, default=1, help="write every K-th step (K >= 1)")
     p.add_argument("--mode", choices=("constant", "harmonic", "feedback"), default="constant",
                    help="tension law (T0 = the tension parameter)")
-    p.add_argument("--amplitude", type=float, default=0.0, help="harmonic S [N]")
-    p.add_argument("--frequency", type=float, default=6.0, help="harmonic omega [rad/s]")
-    p.add_argument("--step-fraction", type=float, default=0.05, help="feedback step, fraction of T0")
+    p.add_argument("--amplitude", type=NON_NEGATIVE, default=0.0, help="harmonic S [N]")
+    p.add_argument("--frequency", type=NON_NEGATIVE, default=6.0, help="harmonic omega [rad/s]")
+    p.add_argument("--step-fraction", type=_number(float, low=0.0, high=0.999, low_open=True),
+                   default=0.05, help="feedback step, fraction of T0, in (0, 0.999]")
     p.set_defaults(func=cmd_simulate)
+
+    p = sub.add_parser("bag-repair", help="make a bag left by a crash (SIGKILL, power loss) "
+                       "readable: index, footer and metadata.yaml rebuilt")
+    p.add_argument("bag", type=Path, help="bag folder")
+    p.set_defaults(func=cmd_bag_repair)
 
     p = sub.add_parser("plot", help="figures and statistics of a CSV or a rosbag2 bag")
     p.add_argument("run", help="CSV from 'simulate', or a bag folder/file from 'recorder'")
     p.add_argument("--out", type=Path, help="folder for the PNG files (default: beside the run)")
     p.add_argument("--namespace", default="", help="simulator namespace in a bag holding several")
-    p.add_argument("--thickness", type=float, default=0.03,
+    p.add_argument("--thickness", type=POSITIVE, default=0.03,
                    help="wall thickness for the S-N thickness correction [m]")
     p.set_defaults(func=cmd_plot)
 
@@ -310,6 +368,12 @@ def main(argv: Sequence[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
     try:
         return args.func(args)
-    except (ParameterError, FileNotFoundError) as err:
+    except (ParameterError, OSError) as err:
         print(f"error: {err}", file=sys.stderr)
+        return 2
+    except yaml.YAMLError as err:
+        mark = getattr(err, "problem_mark", None)
+        where = f" ({mark.name}, line {mark.line + 1})" if mark else ""
+        print(f"error: not valid YAML{where}: {getattr(err, 'problem', None) or err}",
+              file=sys.stderr)
         return 2

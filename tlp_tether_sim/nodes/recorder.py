@@ -3,7 +3,11 @@
 Subscribes with ``raw=True`` so rclpy hands over the CDR bytes as they came off the wire, and
 writes them unchanged: the bag opens in ``ros2 bag`` and every rosbag2 tool. Every message
 received is written (the node counts both); the bag is closed and readable after Ctrl-C or
-SIGTERM. An existing bag is never overwritten unless ``overwrite`` is true.
+SIGTERM, and after a SIGKILL or a power loss at most the last ``flush_period`` is lost
+(:class:`~tlp_tether_sim.bag.BagWriter`; ``python -m tlp_tether_sim bag-repair DIR`` then
+rebuilds the index and ``metadata.yaml``). A write error (disk full, folder gone) stops the
+recording at once with an error that says what is safe. ``overwrite`` replaces only a bag this
+recorder wrote.
 
     ros2 run tlp_tether_sim recorder --ros-args -p output:=run1 [-p storage:=sqlite3]
         [-p topics:="['tip_displacement', 'tension']"] [-p overwrite:=true]
@@ -11,16 +15,16 @@ SIGTERM. An existing bag is never overwritten unless ``overwrite`` is true.
 
 from __future__ import annotations
 
-import shutil
 import sys
 import time
 from pathlib import Path
 from typing import Any
 
-from rcl_interfaces.msg import ParameterDescriptor
+from rcl_interfaces.msg import FloatingPointRange, ParameterDescriptor
 from rclpy.node import Node
 from rclpy.qos import QoSProfile
 
+from ..bag import BagError, BagWriter, remove_our_bag
 from .spin import spin_node
 
 #: The simulator's topics (relative) and their types.
@@ -36,8 +40,7 @@ DEFAULT_TOPICS = {
 }
 
 
-class RecorderError(RuntimeError):
-    """The bag cannot be written (e.g. it exists and ``overwrite`` is false)."""
+RecorderError = BagError  # the bag cannot be created (it exists, the folder is not writable...)
 
 
 def _import_type(name: str):
@@ -61,32 +64,28 @@ class Recorder(Node):
             **ro)).value
         overwrite = self.declare_parameter("overwrite", False, ParameterDescriptor(
             description="Replace an existing bag of the same name", **ro)).value
-        if storage not in ("mcap", "sqlite3"):
-            raise RecorderError(f"storage {storage!r}: allowed mcap, sqlite3")
-
-        from rosbags.rosbag2 import StoragePlugin, Writer
-        from rosbags.typesys import Stores, get_typestore
-
+        flush_period = self.declare_parameter("flush_period", 0.5, ParameterDescriptor(
+            description="Seconds between flushes to disk: the most a crash can lose [s]",
+            floating_point_range=[FloatingPointRange(from_value=0.05, to_value=1.0, step=0.0)],
+            **ro)).value
         path = Path(output)
         if path.exists():
             if not overwrite:
                 raise RecorderError(f"bag {path} exists; set overwrite:=true to replace it")
-            shutil.rmtree(path) if path.is_dir() else path.unlink()
+            remove_our_bag(path)  # refuses anything this recorder did not write
         self.path = path
-        self._store = get_typestore(Stores.ROS2_JAZZY)
-        plugin = StoragePlugin.MCAP if storage == "mcap" else StoragePlugin.SQLITE3
-        self._writer = Writer(path, version=9, storage_plugin=plugin)
-        self._writer.open()
+        self.bag = BagWriter(path, storage=storage, flush_period=flush_period)
         self._pending = {}
         self.received: dict[str, int] = {}
         self.written: dict[str, int] = {}
-        self._connections: dict[str, Any] = {}
         for topic in topics:
             name = self.resolve_topic_name(topic)
             self._pending[name] = DEFAULT_TOPICS.get(topic.lstrip("/"))
         self._subscribe_known()
         self._graph_timer = self.create_timer(0.5, self._subscribe_known)
-        self.get_logger().info(f"recording {', '.join(self._pending)} into {path} ({storage})")
+        self.create_timer(flush_period, self._flush)
+        self.get_logger().info(f"recording {', '.join(self._pending)} into {path} ({storage}, "
+                               f"flushed every {flush_period:g} s)")
 
     def _subscribe_known(self) -> None:
         """Subscribe each topic once its type is known (from the defaults or the graph)."""
@@ -97,7 +96,7 @@ class Recorder(Node):
             if msgtype is None:
                 continue
             del self._pending[name]
-            self._connections[name] = self._writer.add_connection(name, msgtype, typestore=self._store)
+            self.bag.add_topic(name, msgtype)
             self.received[name] = self.written[name] = 0
             self.create_subscription(_import_type(msgtype), name,
                                      lambda data, n=name: self._on_message(n, data),
@@ -105,17 +104,33 @@ class Recorder(Node):
 
     def _on_message(self, topic: str, data: bytes) -> None:
         self.received[topic] += 1
-        self._writer.write(self._connections[topic], self.get_clock().now().nanoseconds, data)
-        self.written[topic] += 1
+        if self.bag is None or self.bag.error is not None:
+            return  # stopped: counted as received, not written
+        if self.bag.write(topic, self.get_clock().now().nanoseconds, data):
+            self.written[topic] += 1
+        else:
+            self._report_error()
+
+    def _flush(self) -> None:
+        if self.bag is not None and self.bag.error is None:
+            self.bag.flush()
+            if self.bag.error is not None:
+                self._report_error()
+
+    def _report_error(self) -> None:
+        self.get_logger().error(f"recording stopped: {self.bag.error}", once=True)
 
     def close(self) -> None:
         """Close the bag (idempotent); after this it is complete and readable."""
-        if self._writer is not None:
-            self._writer.close()
-            self._writer = None
-            total = sum(self.written.values())
-            self.get_logger().info(f"closed {self.path}: {total} messages "
-                                   + ", ".join(f"{t}: {n}" for t, n in self.written.items()))
+        if self.bag is None:
+            return
+        self.bag.close()
+        self.bag_error = self.bag.error
+        self.bag = None
+        total = sum(self.written.values())
+        # print, not the logger: this runs during shutdown, when the context may be gone
+        print(f"recorder: closed {self.path}: {total} messages "
+              + ", ".join(f"{t}: {n}" for t, n in self.written.items()), file=sys.stderr)
 
 
 def main(args: list[str] | None = None) -> int:
