@@ -13,8 +13,9 @@ from launch_ros.substitutions import FindPackageShare
 
 
 def generate_launch_description() -> LaunchDescription:
-    params_file = PathJoinSubstitution(
-        [FindPackageShare("tlp_tether_sim"), "config", [LaunchConfiguration("preset"), ".yaml"]])
+    # a list of substitutions is their concatenation; PathJoinSubstitution takes no nested list
+    params_file = [PathJoinSubstitution(
+        [FindPackageShare("tlp_tether_sim"), "config", LaunchConfiguration("preset")]), ".yaml"]
     return LaunchDescription([
         DeclareLaunchArgument("preset", default_value="tether", description="tether or lab_beam"),
         DeclareLaunchArgument("mode", default_value="constant",

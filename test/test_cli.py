@@ -99,3 +99,45 @@ def test_simulate_harmonic_law_and_fatigue_at_the_most_loaded_section(tmp_path):
     mine = miner_damage(hist[:, k], rec[-1, 0] - rec[0, 0], thickness=0.03)
     assert f["miner_damage"] == pytest.approx(mine.damage, rel=1e-9)
     assert "most loaded section" in r.stdout
+
+
+@pytest.mark.parametrize("argv,words", [
+    (["simulate", "--duration", "-5"], "argument --duration: -5 is outside (0, inf)"),
+    (["simulate", "--duration", "0"], "argument --duration: 0 is outside (0, inf)"),
+    (["simulate", "--duration", "inf"], "argument --duration: inf is outside"),
+    (["simulate", "--duration", "1", "--every", "0"], "argument --every: 0 is outside [1, inf)"),
+    (["simulate", "--duration", "1", "--every", "-1"], "argument --every: -1 is outside [1, inf)"),
+    (["simulate", "--duration", "1", "--set", "tension=.inf"], "'tension' = inf [N] must be finite"),
+    (["simulate", "--duration", "1", "--set", "significant_wave_height=.inf"],
+     "'significant_wave_height' = inf [m] must be finite"),
+    (["modes", "--set", "tension=-1e9"], "'tension' = '-1e9' [N] is outside the allowed range [0, inf)"),
+    (["modes", "--count", "0"], "argument --count: 0 is outside [1, inf)"),
+])
+def test_bad_input_exits_2_with_name_value_and_range(tmp_path, argv, words):
+    if argv[0] == "simulate":
+        argv = argv + ["--out", str(tmp_path / "run.csv")]
+    r = run(*argv, check=False)
+    assert r.returncode == 2, r.stderr
+    assert words in r.stderr and "Traceback" not in r.stderr
+    assert not (tmp_path / "run.csv").exists()
+
+
+def test_output_and_config_files_are_checked(tmp_path):
+    r = run("simulate", "--duration", "1", "--out", str(tmp_path), check=False)
+    assert r.returncode == 2 and "is a directory" in r.stderr
+    out = tmp_path / "run.csv"
+    out.write_text("precious")
+    r = run("simulate", "--duration", "1", "--out", str(out), check=False)
+    assert r.returncode == 2 and "--overwrite" in r.stderr
+    assert out.read_text() == "precious"  # not overwritten silently
+    r = run("simulate", "--duration", "0.1", "--out", str(out), "--overwrite", check=False)
+    assert r.returncode == 0 and out.read_text().startswith("time_s")
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("a: [unclosed\n")
+    r = run("modes", "--config", str(bad), check=False)
+    assert r.returncode == 2 and "not valid YAML" in r.stderr and "Traceback" not in r.stderr
+    r = run("modes", "--config", str(tmp_path / "missing.yaml"), check=False)
+    assert r.returncode == 2 and "No such file" in r.stderr
+    bad.write_text("- a list\n")
+    r = run("modes", "--config", str(bad), check=False)
+    assert r.returncode == 2 and "ros__parameters" in r.stderr and "Traceback" not in r.stderr

@@ -141,3 +141,18 @@ def test_closed_loop_over_ros_on_sim_time():
     # constant tension over ROS is the model's own run
     assert results["constant"][0] == pytest.approx(offline_const, rel=0.02)
     assert results["feedback"][0] < 0.9 * results["constant"][0]
+
+
+def test_controller_refuses_crossed_limits_at_start_up_and_live():
+    from tlp_tether_sim.model import ParameterError
+
+    with ros_context() as (ctx, ex):
+        with pytest.raises(ParameterError, match="must not exceed"):
+            _controller(ctx, tension_min=3.0e7, tension_max=2.0e7, tension=2.5e7)
+        ctl = _controller(ctx)
+        ex.add_node(ctl)
+        # the limits are fixed at start-up; T0 must stay within them
+        assert not ctl.set_parameters([Parameter("tension_min", value=1.0e9)])[0].successful
+        result = ctl.set_parameters([Parameter("tension", value=1.0e9)])[0]
+        assert not result.successful and "outside" in result.reason
+        assert ctl.get_parameter("tension").value == load_preset("tether").tension

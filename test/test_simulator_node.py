@@ -242,3 +242,110 @@ def test_qos_is_overridable_by_parameters():
         assert sim.pub_tension.qos_profile.reliability == ReliabilityPolicy.RELIABLE
         sub = next(s for s in sim.subscriptions if s.topic_name == "/tension_command")
         assert sub.qos_profile.depth == 7
+
+
+# ---- safety: what another node on the graph cannot do ------------------------------------------
+def test_command_limits_are_read_only_unless_allowed_at_start_up():
+    with ros_context() as (ctx, ex):
+        sim = make_sim(ctx, real_time_factor=0.0)
+        ex.add_node(sim)
+        for name, value in (("tension_min", -1.0e9), ("tension_max", 1.0e12),
+                            ("utilisation_trip", 10.0), ("tension_rate_limit", 1.0e12)):
+            assert not sim.set_parameters([Parameter(name, value=value)])[0].successful
+        assert sim.params.tension_min == 0.0
+    with ros_context() as (ctx, ex):
+        sim = make_sim(ctx, real_time_factor=0.0, allow_live_limits=True)
+        ex.add_node(sim)
+        # a limit that would leave the tension applied now outside its range is refused whole
+        result = sim.set_parameters_atomically([Parameter("tension_min", value=0.0),
+                                                Parameter("tension_max", value=1.0e6)])
+        assert not result.successful and "outside" in result.reason
+        assert sim.params.tension_max == 49050000.0
+        assert sim.set_parameters([Parameter("tension_max", value=3.0e7)])[0].successful
+        assert sim.params.tension_max == 3.0e7
+        assert not sim.set_parameters([Parameter("tension_min", value=-1.0)])[0].successful
+
+
+@pytest.mark.parametrize("changes,words", [
+    (dict(bogus_key=3), "unknown parameter"),
+    (dict(tension=-1.0e9), "tension"),
+    (dict(tension_min=2.0e7), "outside the command limits"),
+])
+def test_bad_start_up_values_and_unknown_names_are_refused(changes, words):
+    from rclpy.exceptions import ParameterException
+
+    from tlp_tether_sim.model import ParameterError
+
+    with ros_context() as (ctx, _):
+        with pytest.raises((ParameterError, ParameterException), match=words):
+            make_sim(ctx, **changes)
+
+
+def test_max_steps_per_tick_zero_is_refused():
+    from rclpy.exceptions import InvalidParameterValueException
+
+    with ros_context() as (ctx, _):
+        with pytest.raises(InvalidParameterValueException):
+            make_sim(ctx, max_steps_per_tick=0)
+
+
+@pytest.mark.parametrize("text,words", [
+    ("a: [unclosed\n", "not valid YAML"),
+    (None, "cannot read it"),
+    ("/**:\n  ros__parameters:\n    bogus_key: 3\n", "unknown parameter(s) 'bogus_key'"),
+    ("- just a list\n", "expected '<node name>: ros__parameters"),
+])
+def test_params_file_errors_exit_2_with_one_line(tmp_path, text, words):
+    import subprocess
+    import sys
+
+    path = tmp_path / "params.yaml"
+    if text is not None:
+        path.write_text(text)
+    r = subprocess.run([sys.executable, "-m", "tlp_tether_sim.nodes.simulator", "--ros-args",
+                        "--params-file", str(path)], capture_output=True, text=True, timeout=60)
+    assert r.returncode == 2
+    lines = [ln for ln in r.stderr.splitlines() if ln.strip()]
+    assert len(lines) == 1 and words in lines[0], r.stderr
+
+
+@pytest.mark.parametrize("changes,level,words", [
+    (dict(allowable_stress_fraction=0.3), DiagnosticStatus.WARN, "utilisation"),
+    (dict(yield_stress=1.5e8), DiagnosticStatus.ERROR, "above the yield stress"),
+])
+def test_diagnostics_warn_above_the_allowable_and_error_above_yield(changes, level, words):
+    with ros_context() as (ctx, ex):
+        sim = make_sim(ctx, real_time_factor=5.0, diagnostics_rate=10.0, **changes)
+        probe = Probe(ctx, {"/diagnostics": DiagnosticArray})
+        for n in (sim, probe):
+            ex.add_node(n)
+        assert spin_until(ex, lambda: len(probe.msgs["/diagnostics"]) > 3, 20)
+        got, message, values = diag_values(probe.last("/diagnostics"))
+        assert got == level and words in message
+        assert float(values["utilisation"]) > 1.0
+
+
+def test_rogue_square_wave_over_ros_is_slew_limited_and_stays_below_the_trip():
+    from tlp_tether_sim.model import natural_frequencies
+
+    with ros_context() as (ctx, ex):
+        sim = make_sim(ctx, real_time_factor=5.0, diagnostics_rate=10.0)
+        probe = Probe(ctx, {"stress/total": Float64, "/diagnostics": DiagnosticArray})
+        pub = probe.create_publisher(Float64, "tension_command", 10)
+        for n in (sim, probe):
+            ex.add_node(n)
+        p = sim.params
+        f = natural_frequencies(Beam.from_parameters(p), p.tension).axial_hz[0]
+        assert spin_until(ex, lambda: probe.msgs["stress/total"], 20)
+        start = sim.stepper.time
+        while sim.stepper.time < start + 20.0:  # 20 s of sim time at 5x
+            high = math.sin(2 * math.pi * f * sim.stepper.time) >= 0
+            pub.publish(Float64(data=p.tension_max if high else p.tension_min))
+            spin_for(ex, 0.002)
+        spin_for(ex, 0.3)
+        _, _, values = diag_values(probe.last("/diagnostics"))
+        assert int(values["rate_limited_steps"]) > 100
+        assert float(values["peak_utilisation"]) < p.utilisation_trip
+        limit = p.utilisation_trip * p.allowable_stress
+        assert max(m.data for _, m in probe.msgs["stress/total"]) < limit
+        assert sim.stepper.status == "running"

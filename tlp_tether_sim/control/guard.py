@@ -67,6 +67,45 @@ def step_response_bounds(params: TetherParameters, steps: int) -> tuple[float, f
     return max(rise, 1.0), fall
 
 
+class _Window:
+    """The last ``size`` values: their largest, least and sum in O(1) per step."""
+
+    def __init__(self, size: int) -> None:
+        self.size = size
+        self._values: deque[float] = deque()
+        self._high: deque[tuple[int, float]] = deque()  # decreasing: front is the largest
+        self._low: deque[tuple[int, float]] = deque()   # increasing: front is the least
+        self._count = 0
+        self.sum = 0.0
+
+    def push(self, value: float) -> None:
+        k = self._count
+        self._count += 1
+        self._values.append(value)
+        self.sum += value
+        if len(self._values) > self.size:
+            self.sum -= self._values.popleft()
+        if k % 4096 == 0:
+            self.sum = math.fsum(self._values)  # no drift from the running sum
+        while self._high and self._high[-1][1] <= value:
+            self._high.pop()
+        while self._low and self._low[-1][1] >= value:
+            self._low.pop()
+        self._high.append((k, value))
+        self._low.append((k, value))
+        for ends in (self._high, self._low):
+            if ends[0][0] <= k - self.size:
+                ends.popleft()
+
+    @property
+    def largest(self) -> float:
+        return self._high[0][1]
+
+    @property
+    def least(self) -> float:
+        return self._low[0][1]
+
+
 @dataclass
 class GuardCounters:
     """Steps in which each limit acted since the last reset."""
@@ -102,10 +141,10 @@ class TensionGuard:
         self.applied = float(tension)
         self.counters = GuardCounters()
         hold = max(self.window, int(math.ceil(PEAK_HOLD / self._dt)))
-        self._peak: deque[float] = deque(maxlen=hold)     # utilisation per step
-        self._low: deque[float] = deque(maxlen=hold)      # least axial force [N]
-        self._rises: deque[float] = deque(maxlen=self.window)    # rise per step [N]
-        self._falls: deque[float] = deque(maxlen=self.window)    # fall per step [N]
+        self._peak = _Window(hold)         # utilisation per step
+        self._low = _Window(hold)          # least axial force per step [N]
+        self._rises = _Window(self.window)  # rise per step [N]
+        self._falls = _Window(self.window)  # fall per step [N]
         self.limited = False
 
     def next(self, command: float, utilisation: float, min_axial_force: float) -> float:
@@ -120,16 +159,16 @@ class TensionGuard:
         min_axial_force : float
             Least axial force over the length now [N] (negative: compression).
         """
-        self._peak.append(utilisation)
-        self._low.append(min_axial_force)
+        self._peak.push(utilisation)
+        self._low.push(min_axial_force)
         delta = command - self.applied
         if abs(delta) > self.rate_step:
             delta = math.copysign(self.rate_step, delta)
             self.counters.rate_limited += 1
-        rises, falls = sum(self._rises), sum(self._falls)
+        rises, falls = self._rises.sum, self._falls.sum
         # bounds on the future peak utilisation and least axial force from what is committed
-        high = max(self._peak) + self.per_newton * (self.rise * rises + self.fall * falls)
-        low = min(self._low) - (self.fall * rises + self.rise * falls)
+        high = self._peak.largest + self.per_newton * (self.rise * rises + self.fall * falls)
+        low = self._low.least - (self.fall * rises + self.rise * falls)
         self.limited = False
         if delta > 0.0:
             allowed = min(max(self.trip - high, 0.0) / (self.rise * self.per_newton),
@@ -145,8 +184,8 @@ class TensionGuard:
                 delta = -allowed
                 self.counters.unloading_limited += 1
                 self.limited = True
-        self._rises.append(max(delta, 0.0))
-        self._falls.append(max(-delta, 0.0))
+        self._rises.push(max(delta, 0.0))
+        self._falls.push(max(-delta, 0.0))
         self.applied += delta
         return self.applied
 

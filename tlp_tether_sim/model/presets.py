@@ -43,6 +43,8 @@ def read_parameter_file(path: str | Path) -> dict[str, Any]:
     """Merge the ``ros__parameters`` of every node section of a ROS 2 parameter file."""
     with open(path, encoding="utf-8") as fh:
         doc = yaml.safe_load(fh) or {}
+    if not isinstance(doc, dict):
+        raise ParameterError(f"{path}: expected '<node name>: ros__parameters: {{...}}' sections")
     merged: dict[str, Any] = {}
     for node, section in doc.items():
         if not isinstance(section, dict) or "ros__parameters" not in section:

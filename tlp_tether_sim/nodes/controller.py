@@ -6,7 +6,6 @@ messages. It runs on the node clock, so with ``use_sim_time`` it follows the sim
 
 from __future__ import annotations
 
-import math
 import sys
 from typing import Any
 
@@ -23,7 +22,7 @@ from ..control import FeedbackTension, make_law
 from ..control.laws import MODES
 from ..model import ParameterError
 from ..model.presets import PRESETS, load_preset
-from .ros_parameters import declare_specs
+from .ros_parameters import declare_specs, refuse_unknown_overrides
 from .spin import spin_node
 from .ros_time import from_msg
 
@@ -62,9 +61,13 @@ class Controller(Node):
         self.declare_parameter("rate", 20.0, ParameterDescriptor(
             description="Command rate on the node clock [Hz]", read_only=True,
             floating_point_range=_range(1e-3, 1e4)))
+        refuse_unknown_overrides(self)
         if self.get_parameter("mode").value not in MODES:
             raise ParameterError(f"parameter 'mode' = {self.get_parameter('mode').value!r}: "
                                  f"allowed one of {', '.join(MODES)}")
+        problem = self._limits_error({})
+        if problem:
+            raise ParameterError(problem)
 
         self.law = self._build_law()
         self._t0: float | None = None
@@ -97,14 +100,26 @@ class Controller(Node):
             law.current = min(max(old.current, law.t0), law.t_max)  # no jump on a live change
         return law
 
+    def _limits_error(self, changes: dict[str, Any]) -> str | None:
+        """Why ``tension_min <= tension <= tension_max`` would not hold after ``changes``."""
+        v = {k: changes.get(k, self._value(k)) for k in ("tension", "tension_min", "tension_max")}
+        if not v["tension_min"] <= v["tension_max"]:
+            return (f"parameter 'tension_min' = {v['tension_min']:g} must not exceed "
+                    f"'tension_max' = {v['tension_max']:g} [N]")
+        if not v["tension_min"] <= v["tension"] <= v["tension_max"]:
+            return (f"parameter 'tension' = {v['tension']:g} [N] is outside "
+                    f"[{v['tension_min']:g}, {v['tension_max']:g}] N")
+        return None
+
     def _validate(self, params: list[Parameter]) -> SetParametersResult:
+        """Refuse a set of changes as a whole if any value is bad or the limits would cross."""
         for p in params:
             if p.name == "mode" and p.value not in MODES:
                 return SetParametersResult(successful=False,
                                            reason=f"mode {p.value!r}: allowed {', '.join(MODES)}")
-            if p.name == "tension" and not math.isfinite(p.value):
-                return SetParametersResult(successful=False, reason="tension must be finite [N]")
-        return SetParametersResult(successful=True)
+        problem = self._limits_error({p.name: p.value for p in params
+                                      if p.name in ("tension", "tension_min", "tension_max")})
+        return SetParametersResult(successful=problem is None, reason=problem or "")
 
     def _on_tip(self, msg: Vector3Stamped) -> None:
         t, v = from_msg(msg.header.stamp), msg.vector.x

@@ -8,10 +8,12 @@ installations without ROS 2 launch: the three nodes share one executor, and ROS 
 from __future__ import annotations
 
 import argparse
+import signal
 import sys
 import time
 
 import rclpy
+from rclpy.exceptions import ParameterException
 from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
 
 from ..model import ParameterError
@@ -27,7 +29,13 @@ def main(argv: list[str] | None = None) -> int:
 
     from .controller import Controller
     from .monitor import Monitor
+    from .ros_parameters import params_file_error
     from .simulator import Simulator
+
+    problem = params_file_error(argv)
+    if problem:
+        print(f"live: {problem}", file=sys.stderr)
+        return 2
 
     rclpy.init(args=["live"] + list(argv))
     nodes = []
@@ -41,10 +49,11 @@ def main(argv: list[str] | None = None) -> int:
             executor.spin_once(timeout_sec=0.1)
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
-    except (ParameterError, FileNotFoundError, ValueError) as err:
+    except (ParameterError, ParameterException, FileNotFoundError, ValueError) as err:
         print(f"live: {err}", file=sys.stderr)
-        return 1
+        return 2
     finally:
+        signal.signal(signal.SIGINT, signal.SIG_IGN)  # a second Ctrl-C: no traceback in clean-up
         for n in nodes:
             executor.remove_node(n)
             n.destroy_node()

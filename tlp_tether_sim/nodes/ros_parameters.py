@@ -27,7 +27,9 @@ def descriptor(spec: Spec, *, read_only: bool | None = None) -> ParameterDescrip
     if spec.kind is float and (math.isfinite(spec.low) or math.isfinite(spec.high)):
         d.floating_point_range = [FloatingPointRange(
             from_value=float(spec.low) if math.isfinite(spec.low) else -1.0e308,
-            to_value=float(spec.high), step=0.0)]
+            # rclpy then refuses inf itself, unless inf has a meaning (a rigid spring)
+            to_value=float(spec.high) if math.isfinite(spec.high) or spec.allow_inf else 1.0e308,
+            step=0.0)]
     elif spec.kind is int:
         d.integer_range = [IntegerRange(from_value=int(spec.low), to_value=int(min(spec.high, 2**62)),
                                         step=1)]

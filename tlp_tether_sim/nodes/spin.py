@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import signal
 import sys
 from typing import Callable
 
@@ -35,6 +36,9 @@ def spin_node(factory: Callable[[], Node], args: list[str] | None, *, name: str,
         print(f"{name}: {err}", file=sys.stderr)
         code = 2
     finally:
+        # Ctrl-C in a terminal reaches every process of the group, and `ros2 launch` sends its
+        # own SIGINT too: a second one must not interrupt the clean-up with a traceback
+        signal.signal(signal.SIGINT, signal.SIG_IGN)
         if node is not None:
             close = getattr(node, "close", None)
             if close is not None:
