@@ -349,3 +349,31 @@ def test_rogue_square_wave_over_ros_is_slew_limited_and_stays_below_the_trip():
         limit = p.utilisation_trip * p.allowable_stress
         assert max(m.data for _, m in probe.msgs["stress/total"]) < limit
         assert sim.stepper.status == "running"
+
+
+def test_when_behind_services_and_diagnostics_stay_responsive():
+    # each step made to cost 5 ms of wall time: 10x real time needs 2.5 s per second
+    import time as _time
+
+    with ros_context() as (ctx, ex):
+        sim = make_sim(ctx, real_time_factor=10.0, diagnostics_rate=10.0)
+        real_step = sim.stepper.step
+
+        def slow_step(tension=None):
+            _time.sleep(0.005)
+            real_step(tension)
+
+        sim.stepper.step = slow_step
+        probe = Probe(ctx, {"/diagnostics": DiagnosticArray})
+        for n in (sim, probe):
+            ex.add_node(n)
+        spin_for(ex, 3.0)
+        stamps = [t for t, _ in probe.msgs["/diagnostics"]]
+        assert len(stamps) >= 20
+        assert max(np.diff(stamps)) < 0.25  # the old node: gaps of up to 4 s
+        t0 = _time.monotonic()
+        assert call(ex, probe, SetBool, "pause", SetBool.Request(data=False)).success
+        assert _time.monotonic() - t0 < 0.5
+        level, message, values = diag_values(probe.last("/diagnostics"))
+        assert level == DiagnosticStatus.WARN and "falling behind" in message
+        assert int(values["overruns"]) > 10 and int(values["dropped_steps"]) > 100
