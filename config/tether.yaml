@@ -43,7 +43,9 @@
     tension_rate_limit: 1.0e6     # N/s
     # Stress guard: commands that would take the utilisation (max total stress over
     # allowable_stress_fraction * yield_stress) above this level are limited
-    allowable_stress_fraction: 1.0
+    # 0.8: the storm allowable of API RP 2A-WSD (one-third increase on 0.6 Fy); Hs = 15 m is a
+    # storm. The API RP 2T and DNV-OS-C105 text was not available: see analysis/design.py
+    allowable_stress_fraction: 0.8
     utilisation_trip: 1.0
     nodes: 14                     # the paper's node count
     time_step: 0.02               # s: 10 steps per period of the first axial mode (~5 Hz)

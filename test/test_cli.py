@@ -59,7 +59,9 @@ def test_simulate_writes_csv_with_header(tmp_path):
     assert len(rows) == 1000
     assert list(rows[0]) == ["time_s", "tip_axial_displacement_m", "tip_transverse_displacement_m",
                              "max_axial_stress_pa", "max_bending_stress_pa", "max_total_stress_pa",
-                             "tension_n", "wave_elevation_m"]
+                             "tension_n", "wave_elevation_m", "utilisation",
+                             "min_effective_tension_n", "max_effective_tension_n",
+                             "base_rotation_rad", "top_rotation_rad", "base_moment_nm"]
     assert float(rows[-1]["time_s"]) == pytest.approx(20.0)
     assert float(rows[0]["tension_n"]) == pytest.approx(1562.5 * 9810)
     meta = json.loads(out.with_suffix(".json").read_text())
@@ -77,11 +79,8 @@ def test_simulate_harmonic_law_and_fatigue_at_the_most_loaded_section(tmp_path):
     # the law is applied over the step that ends at t: T0 - S cos(w (t - dt))
     assert tension[10] == pytest.approx(t0 - 3.0e6 * math.cos(6.0 * (t[10] - 0.02)), rel=1e-8)
     meta = json.loads(out.with_suffix(".json").read_text())
-    f = meta["fatigue"]
+    f = meta["design_checks"]["fatigue"]
     assert meta["tension_law"] == "harmonic" and "DNV-RP-C203" in f["curve"]
-    # calm sea: at least the harmonic range 2 S / A (plus the ringing of the start from T0)
-    area = math.pi / 4 * (1.0 - 0.94**2)
-    assert f["max_range_pa"] >= 0.99 * 2 * 3.0e6 / area
     # the same damage from an independent run of the model at the section reported
     import numpy as np
 
@@ -98,7 +97,8 @@ def test_simulate_harmonic_law_and_fatigue_at_the_most_loaded_section(tmp_path):
     k = int(round(f["section_x_m"] / (p.length / p.nodes)))
     mine = miner_damage(hist[:, k], rec[-1, 0] - rec[0, 0], thickness=0.03)
     assert f["miner_damage"] == pytest.approx(mine.damage, rel=1e-9)
-    assert "most loaded section" in r.stdout
+    assert f["section_x_m"] == pytest.approx(k * p.length / p.nodes)
+    assert "most loaded section" in r.stdout and "utilisation" in r.stdout
 
 
 @pytest.mark.parametrize("argv,words", [

@@ -41,7 +41,7 @@ def test_feedback_law_steps_up_and_back_down():
 
 
 def _max_tip(law, p, duration=600.0):
-    rec = run_law(Stepper(p), law, duration, control_period=1.0)[0]
+    rec = run_law(Stepper(p), law, duration, control_period=1.0)
     return np.abs(rec[:, 2]).max(), np.abs(rec[:, 1]).max()
 
 

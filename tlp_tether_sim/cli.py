@@ -18,12 +18,11 @@ import numpy as np
 import yaml
 
 from . import __version__
-from .model import (RECORD_COLUMNS, RECORD_UNITS, Beam, ParameterError, SimulationError, Stepper,
-                    TetherParameters, load_parameter_file, load_preset, natural_frequencies)
+from .model import (Beam, ParameterError, SimulationError, Stepper, TetherParameters,
+                    load_parameter_file, load_preset, natural_frequencies)
 from .model.presets import preset_path
 
-#: CSV column names: the record columns with their unit.
-CSV_COLUMNS = tuple(f"{c}_{u.replace('/', '_per_').lower()}" for c, u in zip(RECORD_COLUMNS, RECORD_UNITS))
+from .model.stepper import CSV_COLUMNS
 
 
 def _number(kind: type, *, low: float, high: float = math.inf, low_open: bool = False):
@@ -126,11 +125,18 @@ def cmd_modes(args: argparse.Namespace) -> int:
 
 
 def simulate(params: TetherParameters, duration: float, *, progress: bool = False,
-             law=None, control_period: float = 1.0) -> tuple[np.ndarray, np.ndarray]:
+             law=None, control_period: float = 1.0):
     """Run ``duration`` seconds as fast as possible (see :func:`tlp_tether_sim.control.run_law`).
 
-    Returns the records (S, 8) and the total stress at every node (S, N + 1) [Pa].
+    Returns
+    -------
+    records : ndarray, shape (S, len(RECORD_COLUMNS))
+    stepper : Stepper
+        The stepper after the run (its tension envelope).
+    fatigue : StreamingFatigue
+        Rainflow and Miner at every node, fed as the run went (memory does not grow with it).
     """
+    from .analysis.design import fatigue_counter
     from .control import run_law
 
     bar = None
@@ -139,12 +145,14 @@ def simulate(params: TetherParameters, duration: float, *, progress: bool = Fals
 
         bar = tqdm(total=int(round(duration / params.time_step)), unit="step", desc="simulate",
                    file=sys.stderr)
+    stepper, fatigue = Stepper(params), fatigue_counter(params)
     try:
-        return run_law(Stepper(params), law, duration, control_period=control_period,
-                       stress_history=True, on_chunk=bar.update if bar else None)
+        records = run_law(stepper, law, duration, control_period=control_period, fatigue=fatigue,
+                          on_chunk=bar.update if bar else None)
     finally:
         if bar:
             bar.close()
+    return records, stepper, fatigue
 
 
 def write_csv(path: Path, records: np.ndarray, params: TetherParameters, every: int = 1,
@@ -153,16 +161,16 @@ def write_csv(path: Path, records: np.ndarray, params: TetherParameters, every: 
     path.parent.mkdir(parents=True, exist_ok=True)
     with open(path, "w", newline="", encoding="utf-8") as fh:
         w = csv.writer(fh)
-        w.writerow(CSV_COLUMNS)
+        w.writerow(list(CSV_COLUMNS))
         for row in records[::every]:
             w.writerow([f"{x:.9g}" for x in row])
-    meta = {"tlp_tether_sim": __version__, "columns": CSV_COLUMNS,
+    meta = {"tlp_tether_sim": __version__, "columns": list(CSV_COLUMNS),
             "parameters": _json_safe(params.to_dict()), **(extra or {})}
     path.with_suffix(".json").write_text(json.dumps(_json_safe(meta), indent=2, allow_nan=False) + "\n")
 
 
 def cmd_simulate(args: argparse.Namespace) -> int:
-    from .analysis.fatigue import most_loaded_section
+    from .analysis.design import design_checks, fatigue_counter, format_checks
     from .control import make_law
 
     params = load_params(args)
@@ -173,32 +181,26 @@ def cmd_simulate(args: argparse.Namespace) -> int:
                        omega=args.frequency, fraction=args.step_fraction,
                        t_min=params.tension_min, t_max=params.tension_max)
     try:
-        records, stress = simulate(params, args.duration, progress=sys.stderr.isatty(), law=law)
+        records, stepper, fatigue = simulate(params, args.duration,
+                                             progress=sys.stderr.isatty(), law=law)
         code = 0
     except SimulationError as err:
         print(f"error: {err}", file=sys.stderr)
-        records, stress, code = err.records, np.zeros((0, params.nodes + 1)), 3
+        records, stepper, fatigue, code = err.records, None, fatigue_counter(params), 3
     extra: dict[str, Any] = {"tension_law": args.mode}
-    if len(stress) > 8:
+    if len(records) > 8:
         x = Beam.from_parameters(params).x
-        thickness = (params.outer_diameter - params.inner_diameter) / 2
-        k, res, _ = most_loaded_section(stress, float(records[-1, 0] - records[0, 0]),
-                                        thickness=thickness)
-        extra["fatigue"] = {"curve": res.curve, "section_x_m": float(x[k]),
-                            "thickness_m": thickness, "miner_damage": res.damage,
-                            "cycles": res.cycles, "max_range_pa": res.max_range,
-                            "life_years_at_this_sea": res.life_years}
+        extra["design_checks"] = design_checks(
+            records, params, x=x, envelope=stepper.tension_envelope() if stepper else None,
+            fatigue=fatigue if stepper else None)
     write_csv(args.out, records, params, args.every, extra)
     if len(records):
         print(f"wrote {args.out} ({len(records[::args.every])} rows, {records[-1, 0]:.6g} s): "
               f"max |v(L)| = {np.abs(records[:, 2]).max():.4g} m, "
               f"max |u(L)| = {np.abs(records[:, 1]).max():.4g} m, "
               f"max total stress = {records[:, 5].max() / 1e6:.4g} MPa")
-    if "fatigue" in extra:
-        f = extra["fatigue"]
-        print(f"fatigue at the most loaded section, x = {f['section_x_m']:.4g} m ({f['curve']}): "
-              f"Miner damage {f['miner_damage']:.3g} over the run, life "
-              f"{f['life_years_at_this_sea']:.3g} years at this sea")
+    if "design_checks" in extra:
+        print("\n".join(format_checks(extra["design_checks"])))
     return code
 
 

@@ -51,7 +51,7 @@ def run_task(task: dict[str, Any]) -> dict[str, Any]:
         law = make_law(spec.pop("mode"), t0=spec.pop("t0", p.tension), t_min=p.tension_min,
                        t_max=p.tension_max, **spec)
     try:
-        rec, _ = run_law(stepper, law, task["duration"], control_period=task["control_period"])
+        rec = run_law(stepper, law, task["duration"], control_period=task["control_period"])
     except SimulationError as err:
         out.update({k: math.nan for k in METRICS}, status=f"diverged: {err}")
         return out

@@ -1,4 +1,10 @@
-"""Rainflow counting (the ``rainflow`` library) and Miner's rule with a DNV-RP-C203 S-N curve."""
+"""Rainflow counting and Miner's rule with DNV-RP-C203 S-N curves.
+
+Two counters, one algorithm (ASTM E1049-85 sec. 5.4.4, as the ``rainflow`` library counts):
+:func:`miner_damage` counts a whole history with the library; :class:`StreamingFatigue` counts
+sample by sample (compiled), keeping only each section's residue of reversals, so memory does
+not grow with the run length. A test checks that the two give the same cycles.
+"""
 
 from __future__ import annotations
 
@@ -7,6 +13,7 @@ from dataclasses import dataclass
 
 import numpy as np
 import rainflow
+from numba import njit
 
 
 @dataclass(frozen=True)
@@ -47,6 +54,24 @@ class SNCurve:
 #: DNV-RP-C203 curve D, seawater with cathodic protection (girth welds of tendons, one side).
 DNV_D_CATHODIC = SNCurve("DNV-RP-C203 D (seawater, cathodic protection)", 3.0, 11.764, 5.0,
                          15.606, 1.0e6, 0.025, 0.20)
+#: DNV-RP-C203 curve D in air (two slopes, knee at 1e7 cycles).
+DNV_D_AIR = SNCurve("DNV-RP-C203 D (air)", 3.0, 12.164, 5.0, 15.606, 1.0e7, 0.025, 0.20)
+#: DNV-RP-C203 curve D in seawater, free corrosion (one slope).
+DNV_D_FREE_CORROSION = SNCurve("DNV-RP-C203 D (seawater, free corrosion)", 3.0, 11.687, 3.0,
+                               11.687, math.inf, 0.025, 0.20)
+
+#: Curves by the names a scatter-diagram file or a parameter may give.
+SN_CURVES = {"D-cathodic": DNV_D_CATHODIC, "D-air": DNV_D_AIR,
+             "D-free-corrosion": DNV_D_FREE_CORROSION}
+
+
+def sn_curve(name: str) -> SNCurve:
+    """A curve by key (``D-cathodic``) or by its full name; ValueError naming the known ones."""
+    for key, curve in SN_CURVES.items():
+        if name in (key, curve.name):
+            return curve
+    raise ValueError(f"S-N curve {name!r}: known " + ", ".join(
+        f"{k} ({c.name})" for k, c in SN_CURVES.items()))
 
 
 @dataclass
@@ -85,6 +110,142 @@ def miner_damage(stress: np.ndarray, duration: float, *, thickness: float,
     counts = np.array([c[1] for c in cycles])
     damage = float(np.sum(counts / curve.cycles_to_failure(ranges, thickness)))
     return FatigueResult(curve.name, damage, duration, float(counts.sum()), float(ranges.max() * 1e6))
+
+
+@njit(cache=True)
+def _cycle_damage(rng: float, count: float, curve: np.ndarray) -> float:
+    """count / N(range) for a range [Pa]; ``curve`` = (m1, log_a1, m2, log_a2, knee, factor),
+    factor scaling the range (SCF x thickness correction) before it is taken in MPa."""
+    s = rng * 1e-6 * curve[5]
+    if s <= 0.0:
+        return 0.0
+    n1 = 10.0 ** (curve[1] - curve[0] * math.log10(s))
+    n = n1 if n1 <= curve[4] else 10.0 ** (curve[3] - curve[2] * math.log10(s))
+    return count / n
+
+
+@njit(cache=True)
+def _close_cycles(k, stack, depth, curve, damage, cycles):
+    """Rainflow rule on section k's reversal stack after a push (ASTM E1049-85 5.4.4)."""
+    while depth[k] >= 3:
+        d = depth[k]
+        x = abs(stack[k, d - 1] - stack[k, d - 2])
+        y = abs(stack[k, d - 2] - stack[k, d - 3])
+        if x < y:
+            break
+        if d == 3:  # y holds the starting point: a half cycle, the start is dropped
+            damage[k] += _cycle_damage(y, 0.5, curve)
+            cycles[k] += 0.5
+            stack[k, 0] = stack[k, 1]
+            stack[k, 1] = stack[k, 2]
+            depth[k] = 2
+        else:  # a full cycle: both points of y go
+            damage[k] += _cycle_damage(y, 1.0, curve)
+            cycles[k] += 1.0
+            stack[k, d - 3] = stack[k, d - 1]
+            depth[k] = d - 2
+
+
+@njit(cache=True)
+def _feed(block, state, stack, depth, curve, damage, cycles):
+    """Count the rows of ``block`` (S, K): one sample of K sections per row.
+
+    ``state`` (4, K) holds per section: samples seen, previous value, value, last slope.
+    """
+    for r in range(block.shape[0]):
+        for k in range(block.shape[1]):
+            v = block[r, k]
+            seen = state[0, k]
+            if seen == 0.0:
+                state[1, k] = v
+            elif seen == 1.0:
+                state[2, k] = v
+                state[3, k] = v - state[1, k]
+                stack[k, 0] = state[1, k]  # the first point is a reversal
+                depth[k] = 1
+            elif v != state[2, k]:
+                slope = v - state[2, k]
+                if state[3, k] * slope < 0.0:
+                    if depth[k] >= stack.shape[1]:
+                        return False
+                    stack[k, depth[k]] = state[2, k]
+                    depth[k] += 1
+                    _close_cycles(k, stack, depth, curve, damage, cycles)
+                state[1, k] = state[2, k]
+                state[2, k] = v
+                state[3, k] = slope
+            state[0, k] = seen + 1.0
+    return True
+
+
+class StreamingFatigue:
+    """Rainflow counting and Miner's sum at K sections, fed sample by sample.
+
+    Memory is the residue of reversals per section (it grows like the logarithm of the run
+    length for a stationary process), not the history.
+
+    Parameters
+    ----------
+    sections : int
+        K, the number of sections counted.
+    thickness : float
+        Wall thickness for the curve's thickness correction [m].
+    curve : SNCurve
+        S-N curve (default DNV-RP-C203 D, seawater with cathodic protection).
+    stress_concentration_factor : float
+        Multiplies every stress range (SCF) [-].
+    capacity : int
+        Most reversals kept per section.
+    """
+
+    def __init__(self, sections: int, *, thickness: float, curve: SNCurve = DNV_D_CATHODIC,
+                 stress_concentration_factor: float = 1.0, capacity: int = 4096) -> None:
+        self.curve = curve
+        factor = stress_concentration_factor * max(1.0, thickness / curve.t_ref) ** curve.k
+        self._curve = np.array([curve.m1, curve.log_a1, curve.m2, curve.log_a2, curve.n_knee,
+                                factor])
+        self._state = np.zeros((4, sections))
+        self._stack = np.zeros((sections, capacity))
+        self._depth = np.zeros(sections, dtype=np.int64)
+        self.closed_damage = np.zeros(sections)  #: damage of the closed cycles so far
+        self.closed_cycles = np.zeros(sections)
+        self._last = np.zeros(sections)
+
+    def feed(self, block: np.ndarray) -> None:
+        """Count samples: ``block`` shape (S, K) or (K,) [Pa]."""
+        block = np.ascontiguousarray(np.atleast_2d(block), dtype=float)
+        if len(block) == 0:
+            return
+        if not _feed(block, self._state, self._stack, self._depth, self._curve,
+                     self.closed_damage, self.closed_cycles):
+            raise RuntimeError("rainflow residue over capacity: the history is not stationary")
+        self._last = block[-1].copy()
+
+    def result(self) -> tuple[np.ndarray, np.ndarray]:
+        """(damage, cycles) per section with the residue counted as half cycles, as the
+        ``rainflow`` library counts a history that ends here; the counter goes on unchanged."""
+        damage, cycles = self.closed_damage.copy(), self.closed_cycles.copy()
+        for k in range(len(damage)):
+            if self._state[0, k] < 3:  # the library counts nothing below three samples
+                continue
+            # the last sample is the last reversal: the rule runs once more, then the residue
+            # counts as half cycles
+            points = list(self._stack[k, :self._depth[k]]) + [self._last[k]]
+            while len(points) >= 3:
+                x, y = abs(points[-1] - points[-2]), abs(points[-2] - points[-3])
+                if x < y:
+                    break
+                count = 0.5 if len(points) == 3 else 1.0
+                damage[k] += _cycle_damage(y, count, self._curve)
+                cycles[k] += count
+                if len(points) == 3:
+                    points.pop(0)
+                else:
+                    del points[-3:-1]
+            for a, b in zip(points[:-1], points[1:]):
+                damage[k] += _cycle_damage(abs(a - b), 0.5, self._curve)
+                cycles[k] += 0.5
+        return damage, cycles
 
 
 def most_loaded_section(stress_history: np.ndarray, duration: float, *, thickness: float,

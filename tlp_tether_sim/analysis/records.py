@@ -8,6 +8,8 @@ from pathlib import Path
 
 import numpy as np
 
+from ..model.stepper import CSV_COLUMNS, RECORD_COLUMNS, RECORD_UNITS
+
 # Bag topic -> (record field, message attribute path)
 BAG_FIELDS = {
     "tip_displacement": (("tip_axial_displacement", "vector.z"),
@@ -43,9 +45,7 @@ class Record:
         return name in self.series
 
 
-UNITS = {"tip_axial_displacement": "m", "tip_transverse_displacement": "m",
-         "max_axial_stress": "Pa", "max_bending_stress": "Pa", "max_total_stress": "Pa",
-         "tension": "N", "wave_elevation": "m"}
+UNITS = dict(zip(RECORD_COLUMNS, RECORD_UNITS))
 
 
 def read_csv(path: str | Path) -> Record:
@@ -58,8 +58,8 @@ def read_csv(path: str | Path) -> Record:
     rec = Record(str(path))
     t = data[:, 0]
     for j, col in enumerate(header[1:], start=1):
-        name = next((n for n in UNITS if col.startswith(n)), col)
-        rec.series[name] = Series(t, data[:, j], UNITS.get(name, ""))
+        name, unit = CSV_COLUMNS.get(col, (col, ""))
+        rec.series[name] = Series(t, data[:, j], unit)
     return rec
 
 

@@ -123,8 +123,7 @@ def make_law(mode: str, *, t0: float, amplitude: float = 0.0, omega: float = 0.0
 
 
 def run_law(stepper, law: TensionLaw | None, duration: float, *, control_period: float = 1.0,
-            chunk_steps: int = 2000, stress_history: bool = False, on_chunk=None
-            ) -> tuple[np.ndarray, np.ndarray | None]:
+            chunk_steps: int = 2000, fatigue=None, on_chunk=None) -> np.ndarray:
     """Run ``stepper`` for ``duration`` [s] under a tension law.
 
     ``None`` holds ``stepper.params.tension``. A :class:`FeedbackTension` is asked once every
@@ -132,19 +131,24 @@ def run_law(stepper, law: TensionLaw | None, duration: float, *, control_period:
     would), with v_dot the model's tip velocity; open-loop laws are sampled at every step and
     run at compiled speed.
 
+    Parameters
+    ----------
+    fatigue : tlp_tether_sim.analysis.fatigue.StreamingFatigue, optional
+        Fed the total stress at every node after each step (memory does not grow with the run).
+    on_chunk : callable, optional
+        Called with the number of steps after each chunk (progress).
+
     Returns
     -------
-    records : ndarray, shape (S, 8)
+    records : ndarray, shape (S, len(RECORD_COLUMNS))
         Rows of :data:`tlp_tether_sim.model.RECORD_COLUMNS`.
-    stress : ndarray, shape (S, N + 1), or None
-        Total stress at every node after each step [Pa], when ``stress_history``.
 
     Raises
     ------
     SimulationError
         On divergence; its ``records`` hold every row computed before.
     """
-    from ..model import SimulationError
+    from ..model import RECORD_COLUMNS, SimulationError
 
     p = stepper.params
     dt = p.time_step
@@ -152,7 +156,7 @@ def run_law(stepper, law: TensionLaw | None, duration: float, *, control_period:
     feedback = isinstance(law, FeedbackTension)
     if feedback:
         chunk_steps = max(1, int(round(control_period / dt)))
-    rows, stresses = [], []
+    rows = []
     done = 0
     while done < total:
         n = min(chunk_steps, total - done)
@@ -164,7 +168,7 @@ def run_law(stepper, law: TensionLaw | None, duration: float, *, control_period:
         else:
             times = stepper.time + dt * np.arange(n)
             tensions = np.array([law.tension(t, 0.0, 0.0) for t in times])
-        hist = np.zeros((n, p.nodes + 1)) if stress_history else None
+        hist = np.zeros((n, p.nodes + 1)) if fatigue is not None else None
         try:
             rows.append(stepper.advance(tensions, stress_history=hist))
         except SimulationError as err:
@@ -172,10 +176,9 @@ def run_law(stepper, law: TensionLaw | None, duration: float, *, control_period:
             failure = SimulationError(f"{err}; {sum(len(r) for r in rows)} steps kept")
             failure.records = np.concatenate(rows)
             raise failure from err
-        stresses.append(hist)
+        if fatigue is not None:
+            fatigue.feed(hist)
         done += n
         if on_chunk is not None:
             on_chunk(n)
-    records = np.concatenate(rows) if rows else np.zeros((0, 8))
-    stress = np.concatenate(stresses) if stress_history and stresses else None
-    return records, stress
+    return np.concatenate(rows) if rows else np.zeros((0, len(RECORD_COLUMNS)))

@@ -133,8 +133,17 @@ SPECS: tuple[Spec, ...] = (
     Spec("yield_stress", float, "Pa", "Yield stress of the tendon steel", **_POS),
     Spec("allowable_stress_fraction", float, "-",
          "Allowable combined (axial + bending) stress as a fraction of yield_stress; "
-         "utilisation = max total stress / (fraction * yield_stress)", default=1.0, low=0.0,
-         low_open=True, high=1.0),
+         "utilisation = max total stress / (fraction * yield_stress). 0.6 is the working-stress "
+         "basic allowable and 0.8 the storm (one-third increase) allowable of API RP 2A-WSD",
+         default=0.8, low=0.0, low_open=True, high=1.0),
+    Spec("sn_curve", str, "-", "S-N curve of the fatigue check (DNV-RP-C203)",
+         default="D-cathodic", choices=("D-cathodic", "D-air", "D-free-corrosion")),
+    Spec("stress_concentration_factor", float, "-",
+         "Stress concentration factor on every stress range of the fatigue check", default=1.0,
+         low=1.0, high=10.0),
+    Spec("design_fatigue_factor", float, "-",
+         "Design fatigue factor: the reported design life is the fatigue life divided by it",
+         default=1.0, low=1.0, high=100.0),
     Spec("divergence_strain_factor", float, "-",
          "Fibre strain, in multiples of the yield strain, beyond which the solution is taken as "
          "diverged (the elastic model no longer holds) and stepping stops", default=3.0, low=1.0,
@@ -226,7 +235,10 @@ class TetherParameters:
     tip_mass: float
     yield_stress: float
     water_depth: float
-    allowable_stress_fraction: float = 1.0
+    allowable_stress_fraction: float = 0.8
+    sn_curve: str = "D-cathodic"
+    stress_concentration_factor: float = 1.0
+    design_fatigue_factor: float = 1.0
     divergence_strain_factor: float = 3.0
     rotary_inertia: bool = True
     tension_direction: str = "vertical"
@@ -334,6 +346,11 @@ class TetherParameters:
     def allowable_stress(self) -> float:
         """Allowable combined stress, allowable_stress_fraction * yield_stress [Pa]."""
         return self.allowable_stress_fraction * self.yield_stress
+
+    @property
+    def wall_thickness(self) -> float:
+        """(D_o - D_i) / 2 [m], for the S-N curve's thickness correction."""
+        return 0.5 * (self.outer_diameter - self.inner_diameter)
 
     @property
     def displaced_area(self) -> float:

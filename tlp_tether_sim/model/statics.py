@@ -33,9 +33,9 @@ def _to_lapack(band: np.ndarray) -> np.ndarray:
     return ab
 
 
-def static_equilibrium(beam: Beam, tension: float, *, tol: float = 1e-12,
+def static_equilibrium(beam: Beam, tension: float, *, tip_force: float = 0.0, tol: float = 1e-12,
                        max_iter: int = 50) -> np.ndarray:
-    """Solve f_int(q) = loads + T e_u(L) by Newton's method (straight tether, no waves).
+    """Solve f_int(q) = loads + T e_u(L) + F e_v(L) by Newton's method (no waves).
 
     Parameters
     ----------
@@ -43,11 +43,13 @@ def static_equilibrium(beam: Beam, tension: float, *, tol: float = 1e-12,
         Discretised tether.
     tension : float
         End tension T [N].
+    tip_force : float
+        Horizontal force F on the top node [N] (0: the straight equilibrium).
 
     Returns
     -------
     ndarray, shape (2N,)
-        Static displacements, interleaved u, v [m]; v = 0 (the straight equilibrium).
+        Static displacements, interleaved u, v [m]; v = 0 when F = 0.
 
     Raises
     ------
@@ -56,13 +58,16 @@ def static_equilibrium(beam: Beam, tension: float, *, tol: float = 1e-12,
     """
     p = beam.params
     n = beam.nodes
-    q = np.zeros(2 * n)
+    # with a tip force, start from the straight equilibrium: at q = 0 the tension's geometric
+    # stiffness is not there yet, and a pinned anchor would leave a mechanism
+    q = static_equilibrium(beam, tension, tol=tol, max_iter=max_iter) if tip_force else np.zeros(2 * n)
     force = np.zeros(2 * n)
     for _ in range(max_iter):
         internal_force(q, n, beam.h, p.axial_stiffness, p.bending_stiffness,
                        beam.base_stiffness, force)
         rhs = beam.load - force
         rhs[-2] += tension
+        rhs[-1] += tip_force
         if p.tension_direction == "follower":
             rhs[-1] += tension * (q[-1] - q[-3]) / beam.h
         ab = _to_lapack(tangent_band(beam, q, tension))

@@ -34,11 +34,25 @@ from .parameters import SPEC_BY_NAME, ParameterError, TetherParameters
 from .statics import static_equilibrium
 from .waves import WaveField, elevation_at, node_kinematics
 
-#: Columns of the records returned by :meth:`Stepper.advance`.
+#: Columns of the records returned by :meth:`Stepper.advance`. The tensions along the tendon
+#: are effective tensions, EA (u' + v'^2/2): buoyancy enters as a distributed load, so the
+#: strain measures the effective tension (wall tension less the hydrostatic pressure-area
+#: term); ``tension`` is the end tension applied at the top.
 RECORD_COLUMNS = ("time", "tip_axial_displacement", "tip_transverse_displacement",
                   "max_axial_stress", "max_bending_stress", "max_total_stress", "tension",
-                  "wave_elevation")
-RECORD_UNITS = ("s", "m", "m", "Pa", "Pa", "Pa", "N", "m")
+                  "wave_elevation", "utilisation", "min_effective_tension",
+                  "max_effective_tension", "base_rotation", "top_rotation", "base_moment")
+RECORD_UNITS = ("s", "m", "m", "Pa", "Pa", "Pa", "N", "m", "-", "N", "N", "rad", "rad", "N*m")
+
+
+def csv_column(name: str, unit: str) -> str:
+    """Column name with its unit, as in the CSV files: ``max_total_stress_pa``, ``utilisation``."""
+    suffix = {"-": "", "N*m": "nm"}.get(unit, unit.replace("/", "_per_").lower())
+    return f"{name}_{suffix}" if suffix else name
+
+
+#: CSV column name -> (record column, unit).
+CSV_COLUMNS = {csv_column(c, u): (c, u) for c, u in zip(RECORD_COLUMNS, RECORD_UNITS)}
 
 # Return codes of the compiled step.
 _NOT_CONVERGED, _NON_FINITE, _TOO_LARGE, _SINGULAR, _OVERSTRAINED, _BUCKLED = -1, -2, -3, -4, -5, -6
@@ -230,9 +244,11 @@ def gen_alpha_step(q, qd, qdd, t, dt, tension, follower, n, h, ea, ei, k0, dampi
 def run_steps(tensions, q, qd, qdd, t0, dt, follower, n, h, ea, ei, k0, damping, mass, rotary,
               load, drag, inertia, added, omega, phase, amplitude, hor, ver, alpha_m, alpha_f,
               beta, gamma, tol, max_iter, limits, e, outer_diameter, ghost_ratio, work, nwork, band,
-              profile, record, totals):
+              profile, record, totals, envelope):
     """Run len(tensions) steps, writing one row of RECORD_COLUMNS per step into ``record``
-    and, when ``totals`` has rows, the total stress at every node (S, N + 1) into it.
+    (the utilisation column empty, the effective tensions as axial stresses [Pa]: the caller
+    scales them), and, when ``totals`` has rows, the total stress at every node (S, N + 1)
+    into it; ``envelope`` (2, N + 1) keeps the least and largest axial stress at every node.
 
     Returns (steps done, total Newton iterations, code of the failing step or 0).
     """
@@ -262,6 +278,19 @@ def run_steps(tensions, q, qd, qdd, t0, dt, follower, n, h, ea, ei, k0, damping,
             totals[s, :] = profile[2]
         record[s, 6] = tensions[s]
         record[s, 7] = elevation_at(t + dt, omega, phase, amplitude)
+        low, high = profile[0, 0], profile[0, 0]
+        for i in range(n + 1):
+            a = profile[0, i]
+            low, high = min(low, a), max(high, a)
+            envelope[0, i] = min(envelope[0, i], a)
+            envelope[1, i] = max(envelope[1, i], a)
+        record[s, 9] = low
+        record[s, 10] = high
+        # flex-joint rotations: v'(0) from the spring's ghost node, v'(L) at the free top;
+        # the anchor's moment EI v''(0) (= K v'(0) by the boundary condition)
+        record[s, 11] = (1.0 - ghost_ratio) * q[1] / (2.0 * h)
+        record[s, 12] = (q[2 * n - 1] - q[2 * n - 3]) / h
+        record[s, 13] = ei * (1.0 + ghost_ratio) * q[1] / (h * h)
     return tensions.shape[0], iters, 0
 
 
@@ -343,6 +372,8 @@ class Stepper:
         self.status = "running"
         self.message = ""
         self._energy_ref: float | None = None
+        self._envelope = np.empty((2, n + 1))
+        self._envelope[0], self._envelope[1] = np.inf, -np.inf
         self.qdd = self.acceleration(self.q, self.qd, self.time, self.tension)
 
     def set_state(self, q: np.ndarray, qd: np.ndarray, *, time: float = 0.0) -> None:
@@ -445,7 +476,7 @@ class Stepper:
 
         Returns
         -------
-        ndarray, shape (S, 8)
+        ndarray, shape (S, len(RECORD_COLUMNS))
             One row per step, columns :data:`RECORD_COLUMNS` (units :data:`RECORD_UNITS`).
 
         Raises
@@ -476,7 +507,9 @@ class Stepper:
             self.waves.omega, self.waves.phase, self.waves.amplitude, self._hor,
             self._ver, am, af, beta, gamma, tol, max_iter, self._limits, p.youngs_modulus,
             p.outer_diameter, b.ghost_ratio, self._work, self._nwork, self._band, self._profile,
-            record, totals)
+            record, totals, self._envelope)
+        record[:done, 8] = record[:done, 5] / p.allowable_stress
+        record[:done, 9:11] *= p.area
         t_start = self.time
         self.steps += done
         self.iterations += iters
@@ -571,6 +604,18 @@ class Stepper:
         """Largest axial (signed, by magnitude), bending and total stress over the length [Pa]."""
         axial, bending, total = self.stresses()
         return float(axial[np.argmax(np.abs(axial))]), float(bending.max()), float(total.max())
+
+    def flex_joints(self) -> tuple[float, float, float]:
+        """(rotation at the anchor v'(0) [rad], at the top v'(L) [rad], anchor moment
+        EI v''(0) = K v'(0) [N m]) now; the same formulas as the record columns."""
+        b, q, n = self.beam, self.q, self.params.nodes
+        return ((1.0 - b.ghost_ratio) * q[1] / (2.0 * b.h), (q[2 * n - 1] - q[2 * n - 3]) / b.h,
+                self.params.bending_stiffness * (1.0 + b.ghost_ratio) * q[1] / b.h**2)
+
+    def tension_envelope(self) -> tuple[np.ndarray, np.ndarray]:
+        """Least and largest effective tension at the nodes 0..N over the steps run by
+        :meth:`advance` since the last reset, each shape (N + 1,) [N]."""
+        return self._envelope[0] * self.params.area, self._envelope[1] * self.params.area
 
     def utilisation(self) -> tuple[float, float]:
         """(largest utilisation, least axial force) over the length now.
