@@ -92,3 +92,137 @@ def test_flex_joint_angles_against_the_tensioned_beam_under_a_tip_force(stiffnes
     # the record columns use the same formulas
     rows = s.advance(np.full(1, p.tension))
     assert rows[0, 11] == pytest.approx(s.flex_joints()[0], rel=1e-12, abs=1e-15)
+
+
+# ---- storm extremes -----------------------------------------------------------------------------
+@pytest.mark.parametrize("tail", ["max", "min"])
+def test_gumbel_fit_recovers_known_parameters(tail):
+    from scipy import stats
+
+    from tlp_tether_sim.assess import gumbel_fit
+
+    dist = stats.gumbel_r if tail == "max" else stats.gumbel_l
+    sample = dist.rvs(loc=200.0e6, scale=5.0e6, size=4000, random_state=np.random.default_rng(1))
+    fit = gumbel_fit(sample, tail=tail, percentile=0.9)
+    assert fit["location"] == pytest.approx(200.0e6, rel=0.005)  # 0.2 scale
+    assert fit["scale"] == pytest.approx(5.0e6, rel=0.04)
+    assert fit["mpm"] == fit["location"]
+    want = dist.ppf(0.9 if tail == "max" else 0.1, 200.0e6, 5.0e6)
+    assert fit["quantile"] == pytest.approx(want, rel=0.005)
+    assert fit["probplot_r"] > 0.995 and fit["ks_pvalue"] > 0.05
+    with pytest.raises(ValueError):
+        gumbel_fit(sample[:2])
+
+
+def test_assess_storm_command(tmp_path):
+    import json
+    import subprocess
+    import sys
+
+    r = subprocess.run([sys.executable, "-m", "tlp_tether_sim", "assess", "storm", "--duration",
+                        "120", "--seeds", "4", "--workers", "2", "--out", str(tmp_path)],
+                       capture_output=True, text=True, timeout=300)
+    assert r.returncode == 0, r.stderr
+    res = json.loads((tmp_path / "storm.json").read_text())
+    q = res["quantities"]
+    assert len(q["max_total_stress"]["samples"]) == 4
+    assert q["max_total_stress"]["quantile"] > q["max_total_stress"]["mpm"]
+    assert q["min_effective_tension"]["quantile"] < q["min_effective_tension"]["mpm"]
+    assert (tmp_path / "storm_probability.png").stat().st_size > 10_000
+    assert "MPM" in (tmp_path / "storm.md").read_text()
+    again = subprocess.run([sys.executable, "-m", "tlp_tether_sim", "assess", "storm", "--duration",
+                            "120", "--seeds", "4", "--out", str(tmp_path)], capture_output=True,
+                           text=True, timeout=300)
+    assert again.returncode == 2 and "--overwrite" in again.stderr
+
+
+# ---- fatigue ------------------------------------------------------------------------------------
+def test_constant_amplitude_fatigue_against_a_hand_count():
+    from tlp_tether_sim.analysis.fatigue import DNV_D_CATHODIC, StreamingFatigue
+
+    cycles, s_range, mean = 1000, 60.0e6, 150.0e6
+    t = np.arange(cycles * 40 + 1) / 40.0
+    stress = mean + 0.5 * s_range * np.cos(2 * np.pi * t)  # starts and ends on a peak
+    for scf, thickness in ((1.0, 0.025), (1.2, 0.03)):
+        counter = StreamingFatigue(1, thickness=thickness, curve=DNV_D_CATHODIC,
+                                   stress_concentration_factor=scf)
+        for chunk in np.array_split(stress, 13):
+            counter.feed(chunk[:, None])
+        damage, counted = counter.result()
+        # by hand: S = 60 MPa x SCF x (t / 25 mm)^0.2, beyond the knee (N > 1e6): m = 5
+        s = 60.0 * scf * max(1.0, thickness / 0.025) ** 0.2
+        n_fail = 10**15.606 * s**-5
+        assert 10**11.764 * s**-3 > 1e6  # the second slope applies
+        assert counted[0] == pytest.approx(cycles)
+        assert damage[0] == pytest.approx(cycles / n_fail, rel=1e-9)
+
+
+def test_two_sea_state_diagram_against_its_parts(tmp_path):
+    import json
+    import subprocess
+    import sys
+
+    from tlp_tether_sim.assess import combine_damage
+    from tlp_tether_sim.sweep import make_task, run_task
+
+    scatter = tmp_path / "two.yaml"
+    scatter.write_text(
+        "curve: D-cathodic\nstress_concentration_factor: 1.5\ndesign_fatigue_factor: 10\n"
+        "duration: 200\nsea_states:\n"
+        "  - {name: a, significant_wave_height: 4.0, peak_period: 9.0, probability: 0.7}\n"
+        "  - {name: b, significant_wave_height: 12.0, peak_period: 14.0, hours_per_year: 876.6}\n")
+    r = subprocess.run([sys.executable, "-m", "tlp_tether_sim", "assess", "fatigue", "--scatter",
+                        str(scatter), "--workers", "2", "--out", str(tmp_path / "o")],
+                       capture_output=True, text=True, timeout=300)
+    assert r.returncode == 0, r.stderr
+    res = json.loads((tmp_path / "o" / "fatigue.json").read_text())
+    # each sea state's damage, by an independent run of it
+    parts = [np.array(run_task(make_task(preset="tether", duration=200.0, seed=1, fatigue=True,
+                                         changes={"significant_wave_height": hs,
+                                                  "stress_concentration_factor": 1.5}))
+                      ["damage_per_section"]) for hs in (4.0, 12.0)]
+    year = 365.25 * 86400
+    shares = [0.7, 876.6 * 3600 / year]
+    annual = sum(f * year / 200.0 * d for f, d in zip(shares, parts))
+    k = int(np.argmax(annual))
+    assert res["fatigue_life_years"] == pytest.approx(1.0 / annual[k], rel=1e-9)
+    assert res["design_life_years"] == pytest.approx(0.1 / annual[k], rel=1e-9)
+    assert [s["annual_damage"] for s in res["sea_states"]] == pytest.approx(
+        [f * year / 200.0 * d[k] for f, d in zip(shares, parts)], rel=1e-9)
+    assert combine_damage(parts, shares, [200.0, 200.0], 10.0)["section"] == k
+    assert (tmp_path / "o" / "fatigue_damage.png").exists()
+
+
+@pytest.mark.parametrize("text,words", [
+    ("sea_states: []\n", "non-empty list"),
+    ("sea_states:\n  - {significant_wave_height: 2}\n", "give 'probability' or 'hours_per_year'"),
+    ("sea_states:\n  - {significant_wave_height: 2, probability: 0.8}\n"
+     "  - {significant_wave_height: 3, probability: 0.8}\n", "add up to 1.6"),
+    ("curve: Z\nsea_states:\n  - {significant_wave_height: 2, probability: 0.5}\n", "S-N curve"),
+    ("typo: 1\nsea_states:\n  - {significant_wave_height: 2, probability: 0.5}\n", "unknown key"),
+])
+def test_bad_scatter_files_are_refused(tmp_path, text, words):
+    from tlp_tether_sim.assess import read_scatter
+    from tlp_tether_sim.model import ParameterError
+
+    path = tmp_path / "s.yaml"
+    path.write_text(text)
+    with pytest.raises(ParameterError, match=words):
+        read_scatter(path)
+
+
+def test_memory_does_not_grow_with_the_stress_history():
+    # a 3-hour run at N = 100 must stay below 500 MB: 400 s gets the pro-rata 18.5 MB. The old
+    # run kept the total stress at every node for every step (16 MB here, plus its copies).
+    import tracemalloc
+
+    from tlp_tether_sim.cli import simulate
+
+    p = load_preset("tether", nodes=100)
+    simulate(p, 2.0)  # compiled and cached outside the measurement
+    tracemalloc.start()
+    records, _, counter = simulate(p, 400.0)
+    _, peak = tracemalloc.get_traced_memory()
+    tracemalloc.stop()
+    assert peak < 500e6 * 400.0 / 10800.0, peak / 1e6
+    assert counter.result()[0].shape == (101,) and len(records) == 20000

@@ -285,6 +285,86 @@ def cmd_sweep(args: argparse.Namespace) -> int:
     return 0
 
 
+def _assess_out(args: argparse.Namespace, name: str) -> Path:
+    folder = args.out
+    if folder.exists() and not folder.is_dir():
+        raise ParameterError(f"--out {folder} is a file; give a folder")
+    if (folder / f"{name}.json").exists() and not args.overwrite:
+        raise ParameterError(f"{folder / (name + '.json')} exists; pass --overwrite to replace it")
+    folder.mkdir(parents=True, exist_ok=True)
+    return folder
+
+
+def _model_changes(args: argparse.Namespace) -> dict[str, Any]:
+    changes = parse_sets(args.set or [])
+    if getattr(args, "nodes", None) is not None:
+        changes["nodes"] = args.nodes
+    return changes
+
+
+def cmd_assess_storm(args: argparse.Namespace) -> int:
+    from .assess import plot_storm, storm
+
+    params = load_params(args)  # refuses bad values before anything runs
+    folder = _assess_out(args, "storm")
+    res = storm(preset=args.preset, config=str(args.config) if args.config else None,
+                changes=_model_changes(args), duration=args.duration, seeds=args.seeds,
+                percentile=args.percentile, workers=args.workers, dask_address=args.dask,
+                progress=sys.stderr.isatty())
+    res["parameters"] = params.to_dict()
+    res["tlp_tether_sim"] = __version__
+    (folder / "storm.json").write_text(json.dumps(_json_safe(res), indent=2) + "\n")
+    png = plot_storm(res, folder / "storm_probability.png")
+    lines = [f"# Storm extremes: {args.seeds} seeds of {args.duration:g} s, Gumbel fits",
+             "", f"| quantity | MPM | P{args.percentile * 100:g} | Gumbel scale | KS D (p) | "
+             "probability-plot r |", "| --- | --- | --- | --- | --- | --- |"]
+    for q in res["quantities"].values():
+        lines.append(f"| {q['label']} [{q['unit']}] | {q['mpm']:.5g} | {q['quantile']:.5g} | "
+                     f"{q['scale']:.4g} | {q['ks_statistic']:.3f} ({q['ks_pvalue']:.2f}) | "
+                     f"{q['probplot_r']:.4f} |")
+    stress = res["quantities"]["max_total_stress"]
+    lines += ["", f"Utilisation of the MPM stress: {stress['mpm'] / params.allowable_stress:.3g} "
+              f"(allowable {params.allowable_stress / 1e6:.4g} MPa); of P{args.percentile * 100:g}:"
+              f" {stress['quantile'] / params.allowable_stress:.3g}. The KS p-value is optimistic "
+              "(the parameters are fitted to the same maxima)."]
+    (folder / "storm.md").write_text("\n".join(lines) + "\n")
+    print("\n".join(lines[2:]))
+    print(f"wrote {folder / 'storm.json'}, {folder / 'storm.md'}, {png}")
+    return 0
+
+
+def cmd_assess_fatigue(args: argparse.Namespace) -> int:
+    from .assess import fatigue, plot_fatigue, read_scatter
+
+    params = load_params(args)
+    scatter = read_scatter(args.scatter)
+    folder = _assess_out(args, "fatigue")
+    res = fatigue(scatter, params, preset=args.preset,
+                  config=str(args.config) if args.config else None,
+                  changes=_model_changes(args), workers=args.workers, dask_address=args.dask,
+                  progress=sys.stderr.isatty())
+    res["tlp_tether_sim"] = __version__
+    res["parameters"] = params.to_dict()
+    (folder / "fatigue.json").write_text(json.dumps(_json_safe(res), indent=2) + "\n")
+    png = plot_fatigue(res, folder / "fatigue_damage.png")
+    lines = [f"# Fatigue life over {args.scatter.name}: {res['curve']}, SCF "
+             f"{res['stress_concentration_factor']:g}, DFF {res['design_fatigue_factor']:g}",
+             "", "| sea state | Hs [m] | share of year | damage in the run | annual damage | "
+             "share of damage |", "| --- | --- | --- | --- | --- | --- |"]
+    for s in res["sea_states"]:
+        lines.append(f"| {s['name']} | {s['significant_wave_height']:g} | {s['share_of_year']:.4g} "
+                     f"| {s['damage_in_run_at_worst_section']:.3e} | {s['annual_damage']:.3e} | "
+                     f"{100 * s['share_of_damage']:.1f} % |")
+    lines += ["", f"Most damaged section x = {res['section_x_m']:.4g} m: fatigue life "
+              f"{res['fatigue_life_years']:.4g} years, design life {res['design_life_years']:.4g} "
+              f"years. Sea: {res['spectrum']}; {res['share_of_year_covered']:.4g} of the year "
+              "covered."]
+    (folder / "fatigue.md").write_text("\n".join(lines) + "\n")
+    print("\n".join(lines[2:]))
+    print(f"wrote {folder / 'fatigue.json'}, {folder / 'fatigue.md'}, {png}")
+    return 0
+
+
 def cmd_bag_repair(args: argparse.Namespace) -> int:
     from .bag import BagError, repair_bag
 
@@ -329,6 +409,29 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--step-fraction", type=_number(float, low=0.0, high=0.999, low_open=True),
                    default=0.05, help="feedback step, fraction of T0, in (0, 0.999]")
     p.set_defaults(func=cmd_simulate)
+
+    p = sub.add_parser("assess", help="design assessments: storm extremes, fatigue life")
+    assess = p.add_subparsers(dest="assessment", required=True)
+    p = assess.add_parser("storm", help="Gumbel fit of per-seed storm extremes")
+    _add_model_options(p)
+    p.add_argument("--duration", type=POSITIVE, default=10800.0,
+                   help="simulated seconds per storm (default 10800 = 3 h)")
+    p.add_argument("--seeds", type=_number(int, low=3), default=10, help="storms (>= 3)")
+    p.add_argument("--percentile", type=_number(float, low=0.0, high=0.9999, low_open=True),
+                   default=0.9, help="non-exceedance probability reported beside the MPM")
+    p.add_argument("--out", type=Path, default=Path("out/storm"), help="output folder")
+    p.add_argument("--overwrite", action="store_true", help="replace an earlier storm.json")
+    p.add_argument("--workers", type=COUNT, help="local processes (default: all cores)")
+    p.add_argument("--dask", metavar="ADDRESS", help="run on a Dask scheduler")
+    p.set_defaults(func=cmd_assess_storm)
+    p = assess.add_parser("fatigue", help="fatigue life over a scatter diagram")
+    _add_model_options(p)
+    p.add_argument("--scatter", type=Path, required=True, help="scatter-diagram YAML file")
+    p.add_argument("--out", type=Path, default=Path("out/fatigue"), help="output folder")
+    p.add_argument("--overwrite", action="store_true", help="replace an earlier fatigue.json")
+    p.add_argument("--workers", type=COUNT, help="local processes (default: all cores)")
+    p.add_argument("--dask", metavar="ADDRESS", help="run on a Dask scheduler")
+    p.set_defaults(func=cmd_assess_fatigue)
 
     p = sub.add_parser("bag-repair", help="make a bag left by a crash (SIGKILL, power loss) "
                        "readable: index, footer and metadata.yaml rebuilt")

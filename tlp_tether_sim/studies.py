@@ -18,6 +18,7 @@ from typing import Any, Callable
 import numpy as np
 
 from .model import TONNE_FORCE, Beam, load_preset, natural_frequencies
+from .model.stepper import csv_column
 from .sweep import METRICS, aggregate, make_task, run_tasks
 
 MPA = 1e6
@@ -258,7 +259,7 @@ def write_results_csv(path: Path, results: list[dict[str, Any]]) -> None:
     """One row per run: label, seed, status and every metric (SI, units in the header)."""
     with open(path, "w", newline="") as fh:
         w = csv.writer(fh)
-        w.writerow(["case", "seed", "status"] + [f"{m}_{METRICS[m].lower()}" for m in METRICS])
+        w.writerow(["case", "seed", "status"] + [csv_column(m, METRICS[m]) for m in METRICS])
         for r in results:
             w.writerow([r["label"], r["seed"], r["status"]] + [f"{r[m]:.9g}" for m in METRICS])
 
@@ -269,7 +270,7 @@ def write_summary_csv(path: Path, study: Study, agg: dict) -> None:
         w = csv.writer(fh)
         head = ["case", study.x_name, "seeds"]
         for m in METRICS:
-            head += [f"{m}_mean_{METRICS[m].lower()}", f"{m}_std_{METRICS[m].lower()}"]
+            head += [csv_column(f"{m}_mean", METRICS[m]), csv_column(f"{m}_std", METRICS[m])]
         head.append("first_transverse_mode_hz")
         w.writerow(head)
         for c in study.cases:

@@ -17,7 +17,8 @@ import numpy as np
 
 from .analysis.spectra import dominant_frequencies
 from .control import make_law, run_law
-from .model import SimulationError, Stepper, load_preset
+from .analysis.design import fatigue_counter
+from .model import SimulationError, Stepper, load_parameter_file, load_preset
 
 #: Metrics of one run, with their units.
 METRICS = {
@@ -27,22 +28,33 @@ METRICS = {
     "max_total_stress": "Pa", "max_bending_stress": "Pa", "max_abs_axial_stress": "Pa",
     "axial_peak_frequency": "Hz", "transverse_peak_frequency": "Hz",
     "min_tension": "N", "max_tension": "N",
+    "max_utilisation": "-", "min_effective_tension": "N", "max_effective_tension": "N",
+    "max_abs_base_rotation": "rad", "max_abs_top_rotation": "rad",
 }
 
 
 def make_task(*, preset: str, duration: float, seed: int, changes: dict[str, Any] | None = None,
               law: dict[str, Any] | None = None, label: str = "", keep_record: bool = False,
-              control_period: float = 1.0) -> dict[str, Any]:
-    """One run: ``law`` is e.g. ``{"mode": "harmonic", "amplitude": 1e6, "omega": 6.0}``."""
+              control_period: float = 1.0, fatigue: bool = False,
+              config: str | None = None) -> dict[str, Any]:
+    """One run: ``law`` is e.g. ``{"mode": "harmonic", "amplitude": 1e6, "omega": 6.0}``;
+    ``fatigue`` adds the Miner damage at every node (streaming); ``config`` is a parameter
+    file used instead of the preset."""
     return {"preset": preset, "duration": float(duration), "seed": int(seed),
             "changes": dict(changes or {}), "law": dict(law or {}), "label": label,
-            "keep_record": keep_record, "control_period": control_period}
+            "keep_record": keep_record, "control_period": control_period, "fatigue": fatigue,
+            "config": config}
 
 
 def run_task(task: dict[str, Any]) -> dict[str, Any]:
     """Run one task; returns its metrics (and a decimated record when asked)."""
-    p = load_preset(task["preset"], **task["changes"], wave_seed=task["seed"])
+    changes = {**task["changes"], "wave_seed": task["seed"]}
+    if task.get("config"):
+        p = load_parameter_file(task["config"], changes)
+    else:
+        p = load_preset(task["preset"], **changes)
     stepper = Stepper(p)
+    counter = fatigue_counter(p) if task.get("fatigue") else None
     law_spec = task["law"]
     out: dict[str, Any] = {"label": task["label"], "seed": task["seed"], "status": "ok"}
     law = None
@@ -51,7 +63,8 @@ def run_task(task: dict[str, Any]) -> dict[str, Any]:
         law = make_law(spec.pop("mode"), t0=spec.pop("t0", p.tension), t_min=p.tension_min,
                        t_max=p.tension_max, **spec)
     try:
-        rec = run_law(stepper, law, task["duration"], control_period=task["control_period"])
+        rec = run_law(stepper, law, task["duration"], control_period=task["control_period"],
+                      fatigue=counter)
     except SimulationError as err:
         out.update({k: math.nan for k in METRICS}, status=f"diverged: {err}")
         return out
@@ -66,7 +79,16 @@ def run_task(task: dict[str, Any]) -> dict[str, Any]:
         "axial_peak_frequency": dominant_frequencies(t, u, 1)[0],
         "transverse_peak_frequency": dominant_frequencies(t, v, 1)[0],
         "min_tension": float(rec[:, 6].min()), "max_tension": float(rec[:, 6].max()),
+        "max_utilisation": float(rec[:, 8].max()),
+        "min_effective_tension": float(rec[:, 9].min()),
+        "max_effective_tension": float(rec[:, 10].max()),
+        "max_abs_base_rotation": float(np.abs(rec[:, 11]).max()),
+        "max_abs_top_rotation": float(np.abs(rec[:, 12]).max()),
     })
+    if counter is not None:
+        damage, _ = counter.result()
+        out["damage_per_section"] = [float(d) for d in damage]
+        out["simulated_duration"] = float(rec[-1, 0] - rec[0, 0]) + p.time_step
     if task["keep_record"]:
         every = max(1, len(rec) // 20000)
         out["record"] = rec[::every]

@@ -1,0 +1,243 @@
+"""Design assessments over many runs: storm extremes and fatigue life (no rclpy).
+
+``python -m tlp_tether_sim assess storm``: K seeds of a storm (3 h by default); the per-seed
+maxima of the total stress, the effective tension and the tip offset, and the per-seed minima of
+the effective tension, are fitted with a Gumbel distribution (``scipy.stats.gumbel_r``, and
+``gumbel_l`` for minima). The most probable maximum (MPM) is the fit's mode, its location;
+the chosen percentile is its quantile. The fit's goodness is shown by the Kolmogorov-Smirnov
+statistic (its p-value is optimistic, because the parameters come from the same data) and by
+the correlation coefficient of the Gumbel probability plot (``scipy.stats.probplot``).
+
+``python -m tlp_tether_sim assess fatigue --scatter FILE``: every sea state of a scatter
+diagram is run (the Pierson-Moskowitz sea of its Hs: JONSWAP and Tp come with the issue on
+seas), rainflow and Miner at every section (streaming), and the damages are combined by each
+sea state's share of the year: D_year = sum_i f_i (T_year / T_sim,i) D_i. The fatigue life
+is 1 / D_year at the most damaged section, the design life that divided by the design fatigue
+factor (DNV-RP-C203 S-N curve, SCF and DFF as parameters).
+"""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import yaml
+from scipy import stats
+
+from .analysis.design import SECONDS_PER_YEAR
+from .analysis.fatigue import sn_curve
+from .model import Beam, ParameterError, TetherParameters
+from .sweep import make_task, run_tasks
+
+#: The storm quantities: record metric, unit, which tail ("max" or "min"), label.
+STORM_QUANTITIES = (
+    ("max_total_stress", "Pa", "max", "max total stress"),
+    ("max_effective_tension", "N", "max", "max effective tension"),
+    ("min_effective_tension", "N", "min", "min effective tension"),
+    ("max_abs_transverse_displacement", "m", "max", "max tip offset, abs v(L)"),
+)
+
+
+def gumbel_fit(values: np.ndarray, *, tail: str = "max", percentile: float = 0.9) -> dict[str, Any]:
+    """Fit a Gumbel distribution to per-seed extremes.
+
+    Parameters
+    ----------
+    values : ndarray, shape (K,)
+        One extreme per seed (maxima for ``tail="max"``, minima for ``"min"``).
+    tail : str
+        ``"max"`` (gumbel_r) or ``"min"`` (gumbel_l).
+    percentile : float
+        Non-exceedance probability of the reported quantile (for minima: the probability of
+        not falling below it).
+
+    Returns
+    -------
+    dict
+        ``location``, ``scale``, ``mpm`` (the mode), ``quantile``, ``ks_statistic``,
+        ``ks_pvalue``, ``probplot_r``, ``samples``.
+    """
+    values = np.asarray(values, dtype=float)
+    if values.size < 3 or not np.all(np.isfinite(values)):
+        raise ValueError(f"a Gumbel fit needs at least 3 finite extremes, got {values.size}")
+    dist = stats.gumbel_r if tail == "max" else stats.gumbel_l
+    loc, scale = dist.fit(values)
+    q = dist.ppf(percentile if tail == "max" else 1.0 - percentile, loc, scale)
+    ks = stats.kstest(values, dist.cdf, args=(loc, scale))
+    (_, _), (_, _, r) = stats.probplot(values, dist=dist)
+    return {"location": float(loc), "scale": float(scale), "mpm": float(loc),
+            "quantile": float(q), "percentile": percentile, "ks_statistic": float(ks.statistic),
+            "ks_pvalue": float(ks.pvalue), "probplot_r": float(r), "samples": values.tolist()}
+
+
+def storm(*, preset: str, config: str | None, changes: dict[str, Any], duration: float, seeds: int,
+          percentile: float, workers: int | None = None, dask_address: str | None = None,
+          progress: bool = False) -> dict[str, Any]:
+    """Run ``seeds`` storms and fit the extremes (see the module docstring)."""
+    tasks = [make_task(preset=preset, config=config, duration=duration, seed=seed,
+                       changes=changes, label="storm") for seed in range(1, seeds + 1)]
+    results = run_tasks(tasks, workers=workers, dask_address=dask_address, progress=progress,
+                        desc="storm")
+    failed = [r for r in results if r["status"] != "ok"]
+    if failed:
+        raise RuntimeError(f"{len(failed)} of {seeds} storms diverged: {failed[0]['status']}")
+    out: dict[str, Any] = {"duration_s": duration, "seeds": seeds, "percentile": percentile,
+                           "quantities": {}}
+    for metric, unit, tail, label in STORM_QUANTITIES:
+        fit = gumbel_fit(np.array([r[metric] for r in results]), tail=tail,
+                         percentile=percentile)
+        out["quantities"][metric] = {"unit": unit, "tail": tail, "label": label, **fit}
+    return out
+
+
+def plot_storm(result: dict[str, Any], path: Path) -> Path:
+    """Gumbel probability plots of the per-seed extremes with the fitted line (PNG)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(2, 2, figsize=(10, 8))
+    for ax, (metric, q) in zip(axes.ravel(), result["quantities"].items()):
+        dist = stats.gumbel_r if q["tail"] == "max" else stats.gumbel_l
+        stats.probplot(q["samples"], dist=dist, plot=ax)
+        ax.set_title(f"{q['label']} [{q['unit']}]: MPM {q['mpm']:.4g}, r = {q['probplot_r']:.3f}, "
+                     f"KS p = {q['ks_pvalue']:.2f}", fontsize=9)
+    fig.suptitle(f"Gumbel probability plots, {result['seeds']} seeds of "
+                 f"{result['duration_s']:g} s")
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path
+
+
+# ---- fatigue over a scatter diagram --------------------------------------------------------------
+_SEA_KEYS = {"significant_wave_height", "peak_period", "probability", "hours_per_year", "name"}
+_FILE_KEYS = {"curve", "stress_concentration_factor", "design_fatigue_factor", "duration",
+              "seeds", "sea_states", "description"}
+
+
+def read_scatter(path: Path) -> dict[str, Any]:
+    """A scatter-diagram file, checked: every sea state has Hs and either ``probability``
+    (fraction of the year) or ``hours_per_year``; the shares add up to at most one year."""
+    doc = yaml.safe_load(Path(path).read_text(encoding="utf-8"))
+    where = f"scatter file {path}"
+    if not isinstance(doc, dict) or not isinstance(doc.get("sea_states"), list) or not doc["sea_states"]:
+        raise ParameterError(f"{where}: expected a mapping with a non-empty list 'sea_states'")
+    unknown = sorted(set(doc) - _FILE_KEYS)
+    if unknown:
+        raise ParameterError(f"{where}: unknown key(s) {unknown}; known: {sorted(_FILE_KEYS)}")
+    try:
+        curve = sn_curve(str(doc.get("curve", "D-cathodic")))
+    except ValueError as err:
+        raise ParameterError(f"{where}: {err}") from None
+    states = []
+    for k, s in enumerate(doc["sea_states"], start=1):
+        if not isinstance(s, dict):
+            raise ParameterError(f"{where}: sea state {k} is not a mapping")
+        bad = sorted(set(s) - _SEA_KEYS)
+        if bad:
+            raise ParameterError(f"{where}: sea state {k}: unknown key(s) {bad}")
+        if ("probability" in s) == ("hours_per_year" in s):
+            raise ParameterError(f"{where}: sea state {k}: give 'probability' or 'hours_per_year'")
+        share = (float(s["probability"]) if "probability" in s
+                 else float(s["hours_per_year"]) * 3600.0 / SECONDS_PER_YEAR)
+        hs = float(s.get("significant_wave_height", math.nan))
+        if not (math.isfinite(share) and share > 0) or not (math.isfinite(hs) and hs >= 0):
+            raise ParameterError(f"{where}: sea state {k}: Hs = {hs!r} m must be >= 0 and its "
+                                 f"share of the year = {share!r} > 0, both finite")
+        states.append({"name": str(s.get("name", f"Hs {hs:g} m")), "significant_wave_height": hs,
+                       "peak_period": s.get("peak_period"), "share_of_year": share})
+    total = sum(s["share_of_year"] for s in states)
+    if total > 1.0 + 1e-9:
+        raise ParameterError(f"{where}: the sea states add up to {total:.6g} of a year (> 1)")
+    duration = float(doc.get("duration", 3600.0))
+    if not (math.isfinite(duration) and duration > 0):
+        raise ParameterError(f"{where}: duration = {duration!r} s must be > 0")
+    return {"curve": curve.name, "curve_key": doc.get("curve", "D-cathodic"),
+            "stress_concentration_factor": float(doc.get("stress_concentration_factor", 1.0)),
+            "design_fatigue_factor": float(doc.get("design_fatigue_factor", 1.0)),
+            "duration": duration, "seeds": int(doc.get("seeds", 1)), "sea_states": states,
+            "share_of_year": total}
+
+
+def combine_damage(per_state: list[np.ndarray], shares: list[float], durations: list[float],
+                   design_fatigue_factor: float) -> dict[str, Any]:
+    """Annual damage per section, sum_i f_i (T_year / T_i) D_i, and the lives it implies."""
+    annual = [np.asarray(d) * f * SECONDS_PER_YEAR / t for d, f, t in zip(per_state, shares, durations)]
+    total = np.sum(annual, axis=0)
+    k = int(np.argmax(total))
+    life = math.inf if total[k] <= 0 else 1.0 / total[k]
+    return {"section": k, "annual_damage_per_section": total.tolist(),
+            "annual_damage_per_state": [float(a[k]) for a in annual],
+            "fatigue_life_years": life, "design_life_years": life / design_fatigue_factor}
+
+
+def fatigue(scatter: dict[str, Any], params: TetherParameters, *, preset: str,
+            config: str | None, changes: dict[str, Any], workers: int | None = None,
+            dask_address: str | None = None, progress: bool = False) -> dict[str, Any]:
+    """Run every sea state of ``scatter`` (seeds averaged) and combine the damage."""
+    fat = {"sn_curve": scatter["curve_key"],
+           "stress_concentration_factor": scatter["stress_concentration_factor"],
+           "design_fatigue_factor": scatter["design_fatigue_factor"]}
+    params = params.replace(**fat)  # validates the file's values
+    tasks = [make_task(preset=preset, config=config, duration=scatter["duration"], seed=seed,
+                       changes={**changes, **fat,
+                                "significant_wave_height": s["significant_wave_height"]},
+                       label=s["name"], fatigue=True)
+             for s in scatter["sea_states"] for seed in range(1, scatter["seeds"] + 1)]
+    results = run_tasks(tasks, workers=workers, dask_address=dask_address, progress=progress,
+                        desc="fatigue")
+    per_state, durations = [], []
+    for s in scatter["sea_states"]:
+        runs = [r for r in results if r["label"] == s["name"]]
+        bad = [r for r in runs if r["status"] != "ok"]
+        if bad:
+            raise RuntimeError(f"sea state {s['name']} diverged: {bad[0]['status']}")
+        per_state.append(np.mean([r["damage_per_section"] for r in runs], axis=0))
+        durations.append(runs[0]["simulated_duration"])
+    combined = combine_damage(per_state, [s["share_of_year"] for s in scatter["sea_states"]],
+                              durations, scatter["design_fatigue_factor"])
+    x = Beam.from_parameters(params).x
+    total = sum(combined["annual_damage_per_state"])
+    rows = []
+    for s, d, a in zip(scatter["sea_states"], per_state, combined["annual_damage_per_state"]):
+        rows.append({**s, "damage_in_run_at_worst_section": float(d[combined["section"]]),
+                     "annual_damage": a, "share_of_damage": a / total if total > 0 else 0.0})
+    return {"curve": scatter["curve"], "thickness_m": params.wall_thickness,
+            "stress_concentration_factor": scatter["stress_concentration_factor"],
+            "design_fatigue_factor": scatter["design_fatigue_factor"],
+            "spectrum": "Pierson-Moskowitz of each Hs (peak_period is not used yet)",
+            "duration_per_state_s": scatter["duration"], "seeds": scatter["seeds"],
+            "share_of_year_covered": scatter["share_of_year"],
+            "section_x_m": float(x[combined["section"]]), "x_m": x.tolist(),
+            "fatigue_life_years": combined["fatigue_life_years"],
+            "design_life_years": combined["design_life_years"],
+            "annual_damage_per_section": combined["annual_damage_per_section"],
+            "sea_states": rows}
+
+
+def plot_fatigue(result: dict[str, Any], path: Path) -> Path:
+    """Annual damage per sea state at the worst section, and along the tendon (PNG)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, (a, b) = plt.subplots(1, 2, figsize=(11, 4.5))
+    names = [s["name"] for s in result["sea_states"]]
+    a.bar(range(len(names)), [s["annual_damage"] for s in result["sea_states"]])
+    a.set_xticks(range(len(names)), names, rotation=30, ha="right", fontsize=8)
+    a.set_ylabel("annual Miner damage at the worst section [1/yr]")
+    a.set_title(f"x = {result['section_x_m']:.4g} m: life {result['fatigue_life_years']:.3g} yr, "
+                f"design life {result['design_life_years']:.3g} yr", fontsize=9)
+    b.semilogy(result["x_m"], np.maximum(result["annual_damage_per_section"], 1e-300), "o-")
+    b.set_xlabel("height above the anchor x [m]")
+    b.set_ylabel("annual damage [1/yr]")
+    b.set_title(result["curve"], fontsize=9)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path
