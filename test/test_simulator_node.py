@@ -67,7 +67,8 @@ def test_tension_command_changes_tension_and_static_stretch():
         pub = probe.create_publisher(Float64, "tension_command", 10)
         for n in (sim, probe):
             ex.add_node(n)
-        t1 = 2.0 * sim.params.tension
+        # 1.4 T0: utilisation 0.85, below the guard's trip (2 T0 would be 1.17: held back)
+        t1 = 1.4 * sim.params.tension
         assert spin_until(ex, lambda: probe.msgs["tension"], 20)
         pub.publish(Float64(data=t1))
         assert spin_until(ex, lambda: probe.last("tension").data == t1, 20)
@@ -377,3 +378,48 @@ def test_when_behind_services_and_diagnostics_stay_responsive():
         level, message, values = diag_values(probe.last("/diagnostics"))
         assert level == DiagnosticStatus.WARN and "falling behind" in message
         assert int(values["overruns"]) > 10 and int(values["dropped_steps"]) > 100
+
+
+def test_live_design_checks_utilisation_fatigue_rate_and_unloading():
+    with ros_context() as (ctx, ex):
+        sim = make_sim(ctx, real_time_factor=50.0, diagnostics_rate=5.0, fatigue_window=60.0)
+        probe = Probe(ctx, {"utilisation": Float64, "stress/total": Float64,
+                            "fatigue/damage_rate": Float64, "/diagnostics": DiagnosticArray})
+        for n in (sim, probe):
+            ex.add_node(n)
+        assert spin_until(ex, lambda: len(probe.msgs["fatigue/damage_rate"]) >= 4, 30)
+        # the utilisation is the total stress over the allowable, 0.8 x yield
+        u = [m.data for _, m in probe.msgs["utilisation"]][-20:]
+        s = [m.data for _, m in probe.msgs["stress/total"]][-20:]
+        assert np.allclose(np.array(u) * sim.params.allowable_stress, s, rtol=1e-12)
+        rate = probe.last("fatigue/damage_rate").data
+        assert rate > 0.0  # Hs = 15 m: cycles close within the window
+        # the rate is the closed-cycle damage over the window at the most loaded section
+        assert rate == pytest.approx(sim.damage_rate[0], rel=1e-12)
+        _, _, values = diag_values(probe.last("/diagnostics"))
+        assert values["unloaded_since_start"] == "false"
+        assert float(values["min_effective_tension_n"]) > 1.0e7
+        assert float(values["fatigue_life_years_at_this_rate"]) > 0
+    with ros_context() as (ctx, ex):
+        # the lab beam at zero top tension: the dry top is in compression (unloaded)
+        sim = make_sim(ctx, preset="lab_beam", real_time_factor=1.0, diagnostics_rate=10.0)
+        probe = Probe(ctx, {"/diagnostics": DiagnosticArray})
+        for n in (sim, probe):
+            ex.add_node(n)
+        assert spin_until(ex, lambda: len(probe.msgs["/diagnostics"]) >= 3, 20)
+        level, message, values = diag_values(probe.last("/diagnostics"))
+        assert level == DiagnosticStatus.ERROR and "unloading" in message
+        assert values["unloaded_since_start"] == "true"
+
+
+def test_every_declared_parameter_is_known_to_the_params_file_check():
+    from tlp_tether_sim.nodes.controller import Controller
+    from tlp_tether_sim.nodes.ros_parameters import KNOWN_NAMES
+
+    with ros_context() as (ctx, _):
+        for node in (make_sim(ctx), Controller(context=ctx)):
+            rclpy_own = {"use_sim_time", "start_type_description_service"}
+            declared = {name for name in node._parameters
+                        if not name.startswith("qos_overrides.") and name not in rclpy_own}
+            assert declared <= KNOWN_NAMES, declared - KNOWN_NAMES
+            node.destroy_node()

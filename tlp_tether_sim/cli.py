@@ -273,13 +273,16 @@ def cmd_sweep(args: argparse.Namespace) -> int:
     from .studies import write_results_csv
 
     write_results_csv(args.out / "sweep_results.csv", results)
-    print(f"{'case':<34}{'max|v(L)| [m]':>16}{'max|u(L)| [m]':>16}{'max stress [MPa]':>18}")
+    print(f"{'case':<34}{'max|v(L)| [m]':>16}{'max|u(L)| [m]':>16}{'max stress [MPa]':>18}"
+          f"{'utilisation':>13}")
     for lab in labels:
         a = agg[lab]
+        u = a["max_utilisation"]["max"]
         print(f"{lab:<34}{a['max_abs_transverse_displacement']['mean']:10.4g} +-"
               f"{a['max_abs_transverse_displacement']['std']:<6.2g}"
               f"{a['max_abs_axial_displacement']['mean']:8.4g} +-{a['max_abs_axial_displacement']['std']:<6.2g}"
-              f"{a['max_total_stress']['mean'] / 1e6:10.4g} +-{a['max_total_stress']['std'] / 1e6:<6.2g}")
+              f"{a['max_total_stress']['mean'] / 1e6:10.4g} +-{a['max_total_stress']['std'] / 1e6:<6.2g}"
+              f"{u:9.3g}{' > 1: fails' if u > 1 else ''}")
     (args.out / "sweep_summary.json").write_text(json.dumps(_json_safe(agg), indent=2) + "\n")
     print(f"wrote {args.out / 'sweep_results.csv'} and {args.out / 'sweep_summary.json'}")
     return 0
@@ -302,6 +305,17 @@ def _model_changes(args: argparse.Namespace) -> dict[str, Any]:
     return changes
 
 
+def _write_assessment(folder: Path, name: str, result: dict[str, Any], params: TetherParameters,
+                      lines: list[str], figure: Path) -> None:
+    """``<name>.json`` (with the version and every parameter) and ``<name>.md``; the table is
+    printed."""
+    result = {**result, "tlp_tether_sim": __version__, "parameters": params.to_dict()}
+    (folder / f"{name}.json").write_text(json.dumps(_json_safe(result), indent=2) + "\n")
+    (folder / f"{name}.md").write_text("\n".join(lines) + "\n")
+    print("\n".join(lines[2:]))
+    print(f"wrote {folder / (name + '.json')}, {folder / (name + '.md')}, {figure}")
+
+
 def cmd_assess_storm(args: argparse.Namespace) -> int:
     from .assess import plot_storm, storm
 
@@ -311,9 +325,6 @@ def cmd_assess_storm(args: argparse.Namespace) -> int:
                 changes=_model_changes(args), duration=args.duration, seeds=args.seeds,
                 percentile=args.percentile, workers=args.workers, dask_address=args.dask,
                 progress=sys.stderr.isatty())
-    res["parameters"] = params.to_dict()
-    res["tlp_tether_sim"] = __version__
-    (folder / "storm.json").write_text(json.dumps(_json_safe(res), indent=2) + "\n")
     png = plot_storm(res, folder / "storm_probability.png")
     lines = [f"# Storm extremes: {args.seeds} seeds of {args.duration:g} s, Gumbel fits",
              "", f"| quantity | MPM | P{args.percentile * 100:g} | Gumbel scale | KS D (p) | "
@@ -327,9 +338,7 @@ def cmd_assess_storm(args: argparse.Namespace) -> int:
               f"(allowable {params.allowable_stress / 1e6:.4g} MPa); of P{args.percentile * 100:g}:"
               f" {stress['quantile'] / params.allowable_stress:.3g}. The KS p-value is optimistic "
               "(the parameters are fitted to the same maxima)."]
-    (folder / "storm.md").write_text("\n".join(lines) + "\n")
-    print("\n".join(lines[2:]))
-    print(f"wrote {folder / 'storm.json'}, {folder / 'storm.md'}, {png}")
+    _write_assessment(folder, "storm", res, params, lines, png)
     return 0
 
 
@@ -343,9 +352,6 @@ def cmd_assess_fatigue(args: argparse.Namespace) -> int:
                   config=str(args.config) if args.config else None,
                   changes=_model_changes(args), workers=args.workers, dask_address=args.dask,
                   progress=sys.stderr.isatty())
-    res["tlp_tether_sim"] = __version__
-    res["parameters"] = params.to_dict()
-    (folder / "fatigue.json").write_text(json.dumps(_json_safe(res), indent=2) + "\n")
     png = plot_fatigue(res, folder / "fatigue_damage.png")
     lines = [f"# Fatigue life over {args.scatter.name}: {res['curve']}, SCF "
              f"{res['stress_concentration_factor']:g}, DFF {res['design_fatigue_factor']:g}",
@@ -359,9 +365,7 @@ def cmd_assess_fatigue(args: argparse.Namespace) -> int:
               f"{res['fatigue_life_years']:.4g} years, design life {res['design_life_years']:.4g} "
               f"years. Sea: {res['spectrum']}; {res['share_of_year_covered']:.4g} of the year "
               "covered."]
-    (folder / "fatigue.md").write_text("\n".join(lines) + "\n")
-    print("\n".join(lines[2:]))
-    print(f"wrote {folder / 'fatigue.json'}, {folder / 'fatigue.md'}, {png}")
+    _write_assessment(folder, "fatigue", res, params, lines, png)
     return 0
 
 

@@ -18,6 +18,7 @@ from typing import Any, Callable
 import numpy as np
 
 from .model import TONNE_FORCE, Beam, load_preset, natural_frequencies
+from .analysis.design import UTILISATION_BASIS
 from .model.stepper import csv_column
 from .sweep import METRICS, aggregate, make_task, run_tasks
 
@@ -335,8 +336,11 @@ def summary_markdown(study: Study, agg: dict, trends, seeds: int, duration: floa
              "(mean +- standard deviation over seeds; paper values in brackets where it gives them).", ""]
     if study.note:
         lines += [study.note, ""]
-    head = "| case | " + " | ".join(h.replace("|", "\\|") for _, h, _ in study.columns) + " |"
-    lines += [head, "|" + " --- |" * (len(study.columns) + 1)]
+    p = load_preset(study.preset)
+    head = ("| case | " + " | ".join(h.replace("|", "\\|") for _, h, _ in study.columns)
+            + " | utilisation, max over seeds [-] |")
+    lines += [head, "|" + " --- |" * (len(study.columns) + 2)]
+    failing = []
     for c in study.cases:
         cells = []
         for metric, _, scale in study.columns:
@@ -345,8 +349,16 @@ def summary_markdown(study: Study, agg: dict, trends, seeds: int, duration: floa
             if metric in c.paper:
                 cell += f" ({c.paper[metric]:.4g})"
             cells.append(cell)
+        u = agg[c.label]["max_utilisation"]["max"]
+        if u > 1.0:
+            failing.append(c.label)
+        cells.append(f"{u:.3g}{' **> 1: fails**' if u > 1.0 else ''}")
         div = agg[c.label]["diverged"]
         lines.append(f"| {c.label}{' (' + str(div) + ' diverged)' if div else ''} | " + " | ".join(cells) + " |")
+    lines += ["", f"Utilisation: max total stress over the allowable, "
+              f"{p.allowable_stress_fraction:g} x yield = {p.allowable_stress / 1e6:.4g} MPa "
+              f"(yield {p.yield_stress / 1e6:.4g} MPa; {UTILISATION_BASIS}). "
+              + (f"Cases above 1: {', '.join(failing)}." if failing else "No case is above 1.")]
     lines += ["", "## The paper's trends", "", "| trend | ours | evidence |", "| --- | --- | --- |"]
     for text, ok, evidence in trends:
         lines.append(f"| {text} | {'yes' if ok else 'no'} | {evidence} |")

@@ -22,7 +22,8 @@ class Monitor(Node):
         super().__init__("monitor", **kwargs)
         self.latest: dict[str, float] = {}
         self.create_subscription(Vector3Stamped, "tip_displacement", self._on_tip, 10)
-        for topic in ("stress/total", "stress/bending", "stress/axial", "tension", "tension_command"):
+        for topic in ("stress/total", "stress/bending", "stress/axial", "tension", "tension_command",
+                      "utilisation"):
             self.create_subscription(Float64, topic,
                                      lambda m, key=topic: self.latest.__setitem__(key, m.data), 10)
         self.lines = 0
@@ -41,7 +42,8 @@ class Monitor(Node):
         return (f"t = {d['t']:8.2f} s | tip u = {d['u']:+.4f} m, v = {d['v']:+.4f} m | "
                 f"stress total {d.get('stress/total', float('nan')) / 1e6:7.2f} MPa "
                 f"(bending {d.get('stress/bending', float('nan')) / 1e6:6.2f}) | "
-                f"tension {d.get('tension', float('nan')) / TONNE_FORCE:8.1f} t")
+                f"tension {d.get('tension', float('nan')) / TONNE_FORCE:8.1f} t | "
+                f"utilisation {d.get('utilisation', float('nan')):.3f}")
 
     def _print(self) -> None:
         text = self.line()

@@ -63,8 +63,9 @@ def refuse_unknown_overrides(node: Node) -> None:
 
     (rclpy ignores overrides of undeclared parameters without a word.)
     """
+    declared = set(node._parameters)  # includes rclpy's own (use_sim_time, ...)
     unknown = sorted(name for name in node._parameter_overrides  # the overrides rclpy parsed
-                     if name not in KNOWN_NAMES and name != "use_sim_time"
+                     if name not in KNOWN_NAMES and name not in declared
                      and not name.startswith("qos_overrides."))
     if unknown:
         raise ParameterError(f"unknown parameter(s) {', '.join(map(repr, unknown))} "

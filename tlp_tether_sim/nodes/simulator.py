@@ -21,7 +21,10 @@ from __future__ import annotations
 import math
 import sys
 import time
+from collections import deque
 from typing import Any
+
+import numpy as np
 
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from geometry_msgs.msg import PoseStamped, Vector3Stamped
@@ -38,6 +41,7 @@ from rosgraph_msgs.msg import Clock as ClockMsg
 from std_msgs.msg import Float64
 from std_srvs.srv import SetBool, Trigger
 
+from ..analysis.design import SECONDS_PER_YEAR, UNLOADING_BASIS, fatigue_counter
 from ..control.guard import TensionGuard
 from ..model import ParameterError, SimulationError, Stepper, TetherParameters
 from ..model.parameters import SPECS
@@ -48,6 +52,7 @@ from .spin import spin_node
 from .ros_time import to_msg
 
 TICK_PERIOD = 0.005  # s of wall time between pacing callbacks
+DAMAGE_SAMPLE = 10.0  # s of sim time between samples of the live fatigue damage
 LIMITS = ("tension_min", "tension_max")
 
 
@@ -79,6 +84,8 @@ class Simulator(Node):
              _float_range(0.0, 1.0e6), False),
             ("publish_rate", 50.0, "Rate of the tip, stress, tension and wave topics, in sim time [Hz]",
              _float_range(1.0e-3, 1.0e6), False),
+            ("fatigue_window", 600.0, "Sliding window of the live fatigue damage rate, in sim "
+             "time [s]", _float_range(10.0, 86400.0), True),
             ("shape_rate", 2.0, "Rate of tether_shape in sim time, 0 to disable [Hz]",
              _float_range(0.0, 1.0e6), False),
             ("diagnostics_rate", 1.0, "Rate of /diagnostics in wall time [Hz]",
@@ -108,8 +115,7 @@ class Simulator(Node):
         self.command = self.params.tension  # last good command [N]
         self.paused = False
         self.refused_commands = 0
-        self.peak_utilisation = 0.0     # since start or reset
-        self._window_utilisation = 0.0  # since the last diagnostics
+        self._start_checks()
         self.pacer = Pacer(self.params.time_step,
                            budget=float(self.get_parameter("tick_budget").value),
                            max_steps=int(self.get_parameter("max_steps_per_tick").value))
@@ -124,6 +130,8 @@ class Simulator(Node):
         self.pub_axial = pub(Float64, "stress/axial")
         self.pub_tension = pub(Float64, "tension")
         self.pub_wave = pub(Float64, "wave_elevation")
+        self.pub_utilisation = pub(Float64, "utilisation")
+        self.pub_damage_rate = pub(Float64, "fatigue/damage_rate")
         self.pub_shape = pub(Path, "tether_shape")
         self.pub_diag = self.create_publisher(DiagnosticArray, "/diagnostics", 10)
         self.pub_clock = (self.create_publisher(ClockMsg, "/clock", 10)
@@ -165,6 +173,7 @@ class Simulator(Node):
         self._every = max(1, int(round(1.0 / (self.get_parameter("publish_rate").value * dt))))
         rate = self.get_parameter("shape_rate").value
         self._shape_every = max(1, int(round(1.0 / (rate * dt)))) if rate > 0 else 0
+        self._damage_every = max(1, int(round(DAMAGE_SAMPLE / dt)))
 
     def _tick(self) -> None:
         if self.paused or self.stepper.status != "running":
@@ -172,17 +181,59 @@ class Simulator(Node):
         if self.pacer.run(self.stepper.time, self._step_once) and self.pub_clock is not None:
             self.pub_clock.publish(ClockMsg(clock=to_msg(self.stepper.time)))
 
+    def _start_checks(self) -> None:
+        """Design checks from the initial state (start and reset)."""
+        p = self.params
+        self.peak_utilisation = 0.0     # since start or reset
+        self.min_tension_run = math.inf  # least effective tension since start or reset [N]
+        self._extremes = {"utilisation": 0.0, "min_tension": math.inf, "base": 0.0, "top": 0.0,
+                          "moment": 0.0}  # since the last diagnostics
+        self.fatigue = fatigue_counter(p)
+        self._damage_samples: deque[tuple[float, np.ndarray]] = deque()
+        self.damage_rate = (0.0, 0)  # [1/s] at the most loaded section, its index
+        self._check_state()
+
+    def _check_state(self) -> None:
+        """Stresses of the state now: guard inputs, design-check extremes, fatigue counting."""
+        s, p = self.stepper, self.params
+        axial, _, total = s.stresses()
+        self._utilisation = float(total.max()) / p.allowable_stress
+        self._low = float(axial.min()) * p.area
+        base, top, moment = s.flex_joints()
+        w = self._extremes
+        w["utilisation"] = max(w["utilisation"], self._utilisation)
+        w["min_tension"] = min(w["min_tension"], self._low)
+        w["base"], w["top"] = max(w["base"], abs(base)), max(w["top"], abs(top))
+        w["moment"] = max(w["moment"], abs(moment))
+        self.peak_utilisation = max(self.peak_utilisation, self._utilisation)
+        self.min_tension_run = min(self.min_tension_run, self._low)
+        self.fatigue.feed(total)
+
+    def _sample_damage(self) -> None:
+        """Damage rate over the sliding window, from the closed rainflow cycles."""
+        t = self.stepper.time
+        self._damage_samples.append((t, self.fatigue.closed_damage.copy()))
+        window = float(self.get_parameter("fatigue_window").value)
+        while t - self._damage_samples[0][0] > window:
+            self._damage_samples.popleft()
+        t0, d0 = self._damage_samples[0]
+        if t > t0:
+            rates = (self.fatigue.closed_damage - d0) / (t - t0)
+            k = int(np.argmax(rates))
+            self.damage_rate = (float(rates[k]), k)
+        self.pub_damage_rate.publish(Float64(data=self.damage_rate[0]))
+
     def _step_once(self) -> bool:
         """One guarded step, then the outputs that are due; False once the solution failed."""
         s = self.stepper
-        utilisation, low = s.utilisation()
-        self.peak_utilisation = max(self.peak_utilisation, utilisation)
-        self._window_utilisation = max(self._window_utilisation, utilisation)
         try:
-            s.step(self.guard.next(self.command, utilisation, low))
+            s.step(self.guard.next(self.command, self._utilisation, self._low))
         except SimulationError as err:
             self._report_failure(str(err))
             return False
+        self._check_state()
+        if s.steps % self._damage_every == 0:
+            self._sample_damage()
         if s.steps % self._every == 0:
             self._publish()
         if self._shape_every and s.steps % self._shape_every == 0:
@@ -209,6 +260,7 @@ class Simulator(Node):
         self.pub_axial.publish(Float64(data=axial))
         self.pub_tension.publish(Float64(data=s.tension))
         self.pub_wave.publish(Float64(data=s.wave_elevation))
+        self.pub_utilisation.publish(Float64(data=self._utilisation))
 
     def _publish_shape(self) -> None:
         z, x = self.stepper.shape()
@@ -233,10 +285,17 @@ class Simulator(Node):
         st = DiagnosticStatus(name=f"{self.get_fully_qualified_name()}: tether simulation",
                               hardware_id=self.get_parameter("preset").value)
         s, p = self.stepper, self.params
-        utilisation, self._window_utilisation = self._window_utilisation, 0.0
+        w = self._extremes
+        self._extremes = {"utilisation": 0.0, "min_tension": math.inf, "base": 0.0, "top": 0.0,
+                          "moment": 0.0}
+        utilisation = w["utilisation"]
         over_yield = utilisation * p.allowable_stress > p.yield_stress
         if s.status != "running":
             st.level, st.message = DiagnosticStatus.ERROR, f"diverged: {s.message}; call reset"
+        elif w["min_tension"] <= 0.0:
+            st.level, st.message = DiagnosticStatus.ERROR, (
+                f"tendon unloading: effective tension {w['min_tension']:.4g} N <= 0 "
+                f"({UNLOADING_BASIS})")
         elif over_yield:
             st.level, st.message = DiagnosticStatus.ERROR, (
                 f"stress above the yield stress: utilisation {utilisation:.3g} "
@@ -264,6 +323,17 @@ class Simulator(Node):
             "stress_limited_steps": str(self.guard.counters.stress_limited),
             "unloading_limited_steps": str(self.guard.counters.unloading_limited),
             "utilisation": f"{utilisation:.4g}", "peak_utilisation": f"{self.peak_utilisation:.4g}",
+            "min_effective_tension_n": f"{w['min_tension']:.6g}",
+            "min_effective_tension_since_start_n": f"{self.min_tension_run:.6g}",
+            "unloaded_since_start": str(self.min_tension_run <= 0.0).lower(),
+            "base_rotation_deg": f"{math.degrees(w['base']):.4g}",
+            "top_rotation_deg": f"{math.degrees(w['top']):.4g}",
+            "base_moment_nm": f"{w['moment']:.6g}",
+            "fatigue_damage_rate_per_s": f"{self.damage_rate[0]:.4g}",
+            "fatigue_section_x_m": f"{self.stepper.beam.x[self.damage_rate[1]]:.4g}",
+            "fatigue_life_years_at_this_rate": (
+                f"{1.0 / (self.damage_rate[0] * SECONDS_PER_YEAR):.4g}"
+                if self.damage_rate[0] > 0 else "inf"),
             "dropped_steps": str(self.pacer.dropped_steps),
             "status": s.status, "paused": str(self.paused).lower(),
         }
@@ -295,7 +365,7 @@ class Simulator(Node):
         self.stepper.reset()
         self.command = self.stepper.tension
         self.guard.reset(self.command)
-        self.peak_utilisation = 0.0
+        self._start_checks()
         self.pacer.anchor(self.stepper.time)
         self._window = (time.monotonic(), 0.0)
         response.success = True
