@@ -2,6 +2,8 @@
 
 from pathlib import Path
 
+import pytest
+
 from tlp_tether_sim.model.parameters import SPECS
 from tlp_tether_sim.studies import STUDIES
 
@@ -31,3 +33,27 @@ def test_launch_file_is_valid_python():
     source = (ROOT / "launch" / "tether.launch.py").read_text()
     compile(source, "tether.launch.py", "exec")
     assert "generate_launch_description" in source
+
+
+def test_every_topic_of_the_interface_table_is_in_the_readme():
+    from tlp_tether_sim.interface import TOPICS
+
+    for t in TOPICS:
+        kind = "pub" if t.direction == "pub" else "sub"
+        assert f"{kind} `{t.name}`" in README or f"`{t.name}`" in README, t.name
+        row = next(line for line in README.splitlines() if f"`{t.name}`" in line and "|" in line)
+        assert t.type.replace("/msg/", "/") in row, (t.name, t.type)
+
+
+def test_launch_description_loads_with_the_launch_api():
+    # ros2 launch is not a PyPI package: where it is importable (a ROS 2 workspace, or the
+    # acceptance check with the real tools), the file must build its description
+    pytest.importorskip("launch")
+    pytest.importorskip("launch_ros")
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location("tether_launch", ROOT / "launch" / "tether.launch.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    description = module.generate_launch_description()
+    assert len(description.entities) >= 6

@@ -423,3 +423,21 @@ def test_every_declared_parameter_is_known_to_the_params_file_check():
                         if not name.startswith("qos_overrides.") and name not in rclpy_own}
             assert declared <= KNOWN_NAMES, declared - KNOWN_NAMES
             node.destroy_node()
+
+
+def test_the_simulator_publishes_exactly_the_interface_table():
+    from tlp_tether_sim.interface import TOPICS
+
+    with ros_context() as (ctx, ex):
+        sim = make_sim(ctx, namespace="/ifc", real_time_factor=0.0, publish_clock=True)
+        ex.add_node(sim)
+        spin_for(ex, 0.2)
+        pubs = dict(sim.get_publisher_names_and_types_by_node("simulator", "/ifc"))
+        subs = dict(sim.get_subscriber_names_and_types_by_node("simulator", "/ifc"))
+        for t in TOPICS:
+            full = t.name if t.name.startswith("/") else f"/ifc/{t.name}"
+            have = pubs if t.direction == "pub" else subs
+            assert have.get(full) == [t.type], (t.name, have.get(full))
+        ours = {n for n in pubs if n not in ("/rosout", "/parameter_events")}
+        assert ours == {t.name if t.name.startswith("/") else f"/ifc/{t.name}"
+                        for t in TOPICS if t.direction == "pub"}

@@ -8,18 +8,11 @@ from pathlib import Path
 
 import numpy as np
 
-from ..model.stepper import CSV_COLUMNS, RECORD_COLUMNS, RECORD_UNITS
+from ..interface import TOPICS
+from ..model.stepper import CSV_COLUMNS
 
-# Bag topic -> (record field, message attribute path)
-BAG_FIELDS = {
-    "tip_displacement": (("tip_axial_displacement", "vector.z"),
-                         ("tip_transverse_displacement", "vector.x")),
-    "stress/total": (("max_total_stress", "data"),),
-    "stress/bending": (("max_bending_stress", "data"),),
-    "stress/axial": (("max_axial_stress", "data"),),
-    "tension": (("tension", "data"),),
-    "wave_elevation": (("wave_elevation", "data"),),
-}
+# Bag topic -> ((series, message attribute path, unit), ...), from the one interface table
+BAG_FIELDS = {t.name: t.fields for t in TOPICS if t.fields}
 
 
 @dataclass
@@ -45,7 +38,6 @@ class Record:
         return name in self.series
 
 
-UNITS = dict(zip(RECORD_COLUMNS, RECORD_UNITS))
 
 
 def read_csv(path: str | Path) -> Record:
@@ -81,6 +73,7 @@ def read_bag(path: str | Path, namespace: str = "") -> Record:
 
     store = get_typestore(Stores.ROS2_JAZZY)
     raw: dict[str, list[tuple[float, float]]] = {}
+    units: dict[str, str] = {}
     with Reader(path) as reader:
         for conn, stamp_ns, data in reader.messages():
             if namespace and not conn.topic.startswith(namespace.rstrip("/") + "/"):
@@ -91,12 +84,13 @@ def read_bag(path: str | Path, namespace: str = "") -> Record:
             msg = store.deserialize_cdr(data, conn.msgtype)
             t = (msg.header.stamp.sec + msg.header.stamp.nanosec * 1e-9
                  if hasattr(msg, "header") else stamp_ns * 1e-9)
-            for name, attr in BAG_FIELDS[topic]:
+            for name, attr, unit in BAG_FIELDS[topic]:
                 raw.setdefault(name, []).append((t, _attr(msg, attr)))
+                units[name] = unit
     rec = Record(str(path))
     for name, rows in raw.items():
         arr = np.array(rows)
-        rec.series[name] = Series(arr[:, 0], arr[:, 1], UNITS[name])
+        rec.series[name] = Series(arr[:, 0], arr[:, 1], units[name])
     return rec
 
 

@@ -18,6 +18,7 @@ from rclpy.qos import QoSProfile
 from rclpy.qos_overriding_options import QoSOverridingOptions
 from std_msgs.msg import Float64
 
+from .. import interface as ifc
 from ..control import FeedbackTension, make_law
 from ..control.laws import MODES
 from ..model import ParameterError
@@ -77,8 +78,8 @@ class Controller(Node):
         # one profile per entity: rclpy writes the QoS overrides into the profile it is given
         qos = lambda: QoSProfile(depth=10)  # noqa: E731
         over = QoSOverridingOptions.with_default_policies()
-        self.pub = self.create_publisher(Float64, "tension_command", qos(), qos_overriding_options=over)
-        self.create_subscription(Vector3Stamped, "tip_displacement", self._on_tip, qos(),
+        self.pub = self.create_publisher(Float64, ifc.TENSION_COMMAND, qos(), qos_overriding_options=over)
+        self.create_subscription(Vector3Stamped, ifc.TIP_DISPLACEMENT, self._on_tip, qos(),
                                  qos_overriding_options=over)
         self.add_on_set_parameters_callback(self._validate)
         self.add_post_set_parameters_callback(lambda params: setattr(self, "law", self._build_law()))

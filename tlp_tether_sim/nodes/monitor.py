@@ -10,6 +10,7 @@ from rclpy.clock import Clock, ClockType
 from rclpy.node import Node
 from std_msgs.msg import Float64
 
+from .. import interface as ifc
 from ..model import TONNE_FORCE
 from .spin import spin_node
 from .ros_time import from_msg
@@ -21,9 +22,9 @@ class Monitor(Node):
     def __init__(self, **kwargs: Any) -> None:
         super().__init__("monitor", **kwargs)
         self.latest: dict[str, float] = {}
-        self.create_subscription(Vector3Stamped, "tip_displacement", self._on_tip, 10)
-        for topic in ("stress/total", "stress/bending", "stress/axial", "tension", "tension_command",
-                      "utilisation"):
+        self.create_subscription(Vector3Stamped, ifc.TIP_DISPLACEMENT, self._on_tip, 10)
+        for topic in (ifc.STRESS_TOTAL, ifc.STRESS_BENDING, ifc.STRESS_AXIAL, ifc.TENSION,
+                      ifc.TENSION_COMMAND, ifc.UTILISATION):
             self.create_subscription(Float64, topic,
                                      lambda m, key=topic: self.latest.__setitem__(key, m.data), 10)
         self.lines = 0
@@ -40,10 +41,10 @@ class Monitor(Node):
         if "t" not in d:
             return None
         return (f"t = {d['t']:8.2f} s | tip u = {d['u']:+.4f} m, v = {d['v']:+.4f} m | "
-                f"stress total {d.get('stress/total', float('nan')) / 1e6:7.2f} MPa "
-                f"(bending {d.get('stress/bending', float('nan')) / 1e6:6.2f}) | "
-                f"tension {d.get('tension', float('nan')) / TONNE_FORCE:8.1f} t | "
-                f"utilisation {d.get('utilisation', float('nan')):.3f}")
+                f"stress total {d.get(ifc.STRESS_TOTAL, float('nan')) / 1e6:7.2f} MPa "
+                f"(bending {d.get(ifc.STRESS_BENDING, float('nan')) / 1e6:6.2f}) | "
+                f"tension {d.get(ifc.TENSION, float('nan')) / TONNE_FORCE:8.1f} t | "
+                f"utilisation {d.get(ifc.UTILISATION, float('nan')):.3f}")
 
     def _print(self) -> None:
         text = self.line()

@@ -25,19 +25,11 @@ from rclpy.node import Node
 from rclpy.qos import QoSProfile
 
 from ..bag import BagError, BagWriter, remove_our_bag
+from ..interface import TOPICS
 from .spin import spin_node
 
-#: The simulator's topics (relative) and their types.
-DEFAULT_TOPICS = {
-    "tip_displacement": "geometry_msgs/msg/Vector3Stamped",
-    "stress/total": "std_msgs/msg/Float64",
-    "stress/bending": "std_msgs/msg/Float64",
-    "stress/axial": "std_msgs/msg/Float64",
-    "tension": "std_msgs/msg/Float64",
-    "tension_command": "std_msgs/msg/Float64",
-    "wave_elevation": "std_msgs/msg/Float64",
-    "tether_shape": "nav_msgs/msg/Path",
-}
+#: The simulator's topics (relative) and their types, from the one interface table.
+DEFAULT_TOPICS = {t.name: t.type for t in TOPICS if t.recorded}
 
 
 RecorderError = BagError  # the bag cannot be created (it exists, the folder is not writable...)

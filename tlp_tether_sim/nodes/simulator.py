@@ -46,6 +46,7 @@ from ..control.guard import TensionGuard
 from ..model import ParameterError, SimulationError, Stepper, TetherParameters
 from ..model.parameters import SPECS
 from ..model.presets import PRESETS, load_preset
+from .. import interface as ifc
 from ..pacing import Pacer
 from .ros_parameters import declare_specs, refuse_unknown_overrides
 from .spin import spin_node
@@ -124,19 +125,19 @@ class Simulator(Node):
         qos = lambda: QoSProfile(depth=10)  # noqa: E731
         over = QoSOverridingOptions.with_default_policies()
         pub = lambda t, n: self.create_publisher(t, n, qos(), qos_overriding_options=over)  # noqa: E731
-        self.pub_tip = pub(Vector3Stamped, "tip_displacement")
-        self.pub_total = pub(Float64, "stress/total")
-        self.pub_bending = pub(Float64, "stress/bending")
-        self.pub_axial = pub(Float64, "stress/axial")
-        self.pub_tension = pub(Float64, "tension")
-        self.pub_wave = pub(Float64, "wave_elevation")
-        self.pub_utilisation = pub(Float64, "utilisation")
-        self.pub_damage_rate = pub(Float64, "fatigue/damage_rate")
-        self.pub_shape = pub(Path, "tether_shape")
-        self.pub_diag = self.create_publisher(DiagnosticArray, "/diagnostics", 10)
-        self.pub_clock = (self.create_publisher(ClockMsg, "/clock", 10)
+        self.pub_tip = pub(Vector3Stamped, ifc.TIP_DISPLACEMENT)
+        self.pub_total = pub(Float64, ifc.STRESS_TOTAL)
+        self.pub_bending = pub(Float64, ifc.STRESS_BENDING)
+        self.pub_axial = pub(Float64, ifc.STRESS_AXIAL)
+        self.pub_tension = pub(Float64, ifc.TENSION)
+        self.pub_wave = pub(Float64, ifc.WAVE_ELEVATION)
+        self.pub_utilisation = pub(Float64, ifc.UTILISATION)
+        self.pub_damage_rate = pub(Float64, ifc.DAMAGE_RATE)
+        self.pub_shape = pub(Path, ifc.TETHER_SHAPE)
+        self.pub_diag = self.create_publisher(DiagnosticArray, ifc.DIAGNOSTICS, 10)
+        self.pub_clock = (self.create_publisher(ClockMsg, ifc.CLOCK, 10)
                           if self.get_parameter("publish_clock").value else None)
-        self.create_subscription(Float64, "tension_command", self._on_command, qos(),
+        self.create_subscription(Float64, ifc.TENSION_COMMAND, self._on_command, qos(),
                                  qos_overriding_options=over)
         self.create_service(Trigger, "reset", self._on_reset)
         self.create_service(SetBool, "pause", self._on_pause)

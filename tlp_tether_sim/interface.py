@@ -1,0 +1,84 @@
+"""The ROS interface of the simulator, in one place (no rclpy: readers use it too).
+
+Every topic's name (relative, so namespaces and remaps work), type and meaning; the nodes
+create their endpoints from these names, the recorder records the ones marked ``recorded``,
+the bag reader maps their fields to record series, and a test checks the README documents
+every one and the simulator publishes exactly the ``pub`` ones.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+
+@dataclass(frozen=True)
+class Topic:
+    """One topic of the simulator.
+
+    Attributes
+    ----------
+    name : str
+        Relative name (absolute for ``/clock`` and ``/diagnostics``).
+    type : str
+        Message type, ``package/msg/Type``.
+    direction : str
+        ``"pub"`` (the simulator publishes it) or ``"sub"`` (it subscribes).
+    meaning : str
+        What it carries, with its unit.
+    fields : tuple of (str, str, str)
+        Record series read from it by :func:`tlp_tether_sim.analysis.records.read_bag`:
+        (series name, message attribute path, SI unit).
+    recorded : bool
+        Recorded by the recorder by default.
+    """
+
+    name: str
+    type: str
+    direction: str
+    meaning: str
+    fields: tuple[tuple[str, str, str], ...] = ()
+    recorded: bool = True
+
+
+TIP_DISPLACEMENT = "tip_displacement"
+STRESS_TOTAL, STRESS_BENDING, STRESS_AXIAL = "stress/total", "stress/bending", "stress/axial"
+TENSION = "tension"
+WAVE_ELEVATION = "wave_elevation"
+UTILISATION = "utilisation"
+DAMAGE_RATE = "fatigue/damage_rate"
+TETHER_SHAPE = "tether_shape"
+TENSION_COMMAND = "tension_command"
+CLOCK = "/clock"
+DIAGNOSTICS = "/diagnostics"
+
+_F64 = "std_msgs/msg/Float64"
+
+TOPICS: tuple[Topic, ...] = (
+    Topic(TIP_DISPLACEMENT, "geometry_msgs/msg/Vector3Stamped", "pub",
+          "z = u(L) axial, x = v(L) transverse [m], sim-time stamp, frame tether_anchor",
+          (("tip_axial_displacement", "vector.z", "m"),
+           ("tip_transverse_displacement", "vector.x", "m"))),
+    Topic(STRESS_TOTAL, _F64, "pub", "largest total stress over the length now [Pa]",
+          (("max_total_stress", "data", "Pa"),)),
+    Topic(STRESS_BENDING, _F64, "pub", "largest bending stress over the length now [Pa]",
+          (("max_bending_stress", "data", "Pa"),)),
+    Topic(STRESS_AXIAL, _F64, "pub", "axial stress of largest magnitude now [Pa]",
+          (("max_axial_stress", "data", "Pa"),)),
+    Topic(TENSION, _F64, "pub", "end tension applied now [N]", (("tension", "data", "N"),)),
+    Topic(WAVE_ELEVATION, _F64, "pub", "surface elevation above the anchor [m]",
+          (("wave_elevation", "data", "m"),)),
+    Topic(UTILISATION, _F64, "pub", "largest combined stress over the allowable now [-]",
+          (("utilisation", "data", "-"),)),
+    Topic(DAMAGE_RATE, _F64, "pub",
+          "Miner damage rate at the most loaded section over fatigue_window [1/s]",
+          (("fatigue_damage_rate", "data", "1/s"),)),
+    Topic(TETHER_SHAPE, "nav_msgs/msg/Path", "pub", "deformed shape (x = v, z = x + u) [m]"),
+    Topic(TENSION_COMMAND, _F64, "sub", "requested end tension [N]",
+          (("tension_command", "data", "N"),)),
+    Topic(CLOCK, "rosgraph_msgs/msg/Clock", "pub", "sim time, when publish_clock is true",
+          recorded=False),
+    Topic(DIAGNOSTICS, "diagnostic_msgs/msg/DiagnosticArray", "pub",
+          "real-time factor, limits, design checks, health", recorded=False),
+)
+
+TOPIC_BY_NAME: dict[str, Topic] = {t.name: t for t in TOPICS}
