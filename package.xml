@@ -29,8 +29,9 @@
   <exec_depend>python3-yaml</exec_depend>
   <exec_depend>python3-tqdm</exec_depend>
   <exec_depend>python3-matplotlib</exec_depend>
-  <!-- rosbags (recorder, reading bags) and rainflow (fatigue) have no rosdep keys:
-       pip install -r requirements.txt installs them -->
+  <!-- rosbags (recorder, bag reading and repair): a pip rosdep key -->
+  <exec_depend>python3-rosbags-pip</exec_depend>
+  <!-- rainflow (fatigue) has no rosdep key: the README's workspace section installs it -->
 
   <test_depend>python3-pytest</test_depend>
 
