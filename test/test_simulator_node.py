@@ -441,3 +441,18 @@ def test_the_simulator_publishes_exactly_the_interface_table():
         ours = {n for n in pubs if n not in ("/rosout", "/parameter_events")}
         assert ours == {t.name if t.name.startswith("/") else f"/ifc/{t.name}"
                         for t in TOPICS if t.direction == "pub"}
+
+
+def test_clock_is_published_once_per_step_taken():
+    from rosgraph_msgs.msg import Clock
+
+    with ros_context() as (ctx, ex):
+        sim = make_sim(ctx, real_time_factor=2.0, publish_clock=True)
+        probe = Probe(ctx, {"/clock": Clock})
+        for n in (sim, probe):
+            ex.add_node(n)
+        spin_for(ex, 2.0)
+        times = [from_msg(m.clock) for _, m in probe.msgs["/clock"]]
+        assert len(times) > 50
+        steps = np.round(np.array(times) / sim.params.time_step)
+        assert np.all(np.diff(steps) == 1)  # every step once (the old node: each value ~4 times)

@@ -179,8 +179,7 @@ class Simulator(Node):
     def _tick(self) -> None:
         if self.paused or self.stepper.status != "running":
             return
-        if self.pacer.run(self.stepper.time, self._step_once) and self.pub_clock is not None:
-            self.pub_clock.publish(ClockMsg(clock=to_msg(self.stepper.time)))
+        self.pacer.run(self.stepper.time, self._step_once)
 
     def _start_checks(self) -> None:
         """Design checks from the initial state (start and reset)."""
@@ -232,6 +231,8 @@ class Simulator(Node):
         except SimulationError as err:
             self._report_failure(str(err))
             return False
+        if self.pub_clock is not None:  # once per step taken: every value once, in order
+            self.pub_clock.publish(ClockMsg(clock=to_msg(s.time)))
         self._check_state()
         if s.steps % self._damage_every == 0:
             self._sample_damage()
