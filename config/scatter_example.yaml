@@ -6,6 +6,7 @@ stress_concentration_factor: 1.0   # on every stress range
 design_fatigue_factor: 10.0        # the design life is the fatigue life / DFF
 duration: 1800                     # s simulated per sea state (longer: steadier damage)
 seeds: 1                           # random seas per sea state, damage averaged
+peak_enhancement: 3.3              # JONSWAP gamma (DNV-RP-C205 3.5.5) of the states with a Tp
 sea_states:                        # each: Hs [m], Tp [s], and probability or hours_per_year
   - {name: calm, significant_wave_height: 1.0, peak_period: 6.0, probability: 0.45}
   - {name: moderate, significant_wave_height: 3.0, peak_period: 8.5, probability: 0.40}

@@ -179,8 +179,9 @@ def test_two_sea_state_diagram_against_its_parts(tmp_path):
     # each sea state's damage, by an independent run of it
     parts = [np.array(run_task(make_task(preset="tether", duration=200.0, seed=1, fatigue=True,
                                          changes={"significant_wave_height": hs,
+                                                  "spectrum": "jonswap", "peak_period": tp,
                                                   "stress_concentration_factor": 1.5}))
-                      ["damage_per_section"]) for hs in (4.0, 12.0)]
+                      ["damage_per_section"]) for hs, tp in ((4.0, 9.0), (12.0, 14.0))]
     year = 365.25 * 86400
     shares = [0.7, 876.6 * 3600 / year]
     annual = sum(f * year / 200.0 * d for f, d in zip(shares, parts))

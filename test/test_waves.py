@@ -108,3 +108,51 @@ def test_calm_sea_is_zero():
     assert sea.variance == 0.0
     assert np.all(sea.elevation(np.linspace(0, 10, 5)) == 0.0)
     assert math.isfinite(float(np.sum(sea.depth_factors(np.array([50.0]))[0])))
+
+
+# ---- JONSWAP (DNV-RP-C205 3.5.5) -------------------------------------------------------------
+@pytest.mark.parametrize("gamma,tol", [(1.0, 1e-5), (3.3, 3e-3), (7.0, 2e-2)])
+def test_jonswap_integral_is_hs2_over_16_and_peaks_at_2pi_over_tp(gamma, tol):
+    from scipy.integrate import quad
+
+    from tlp_tether_sim.model.waves import jonswap_spectrum
+
+    hs, tp = 8.0, 12.0
+    m0 = quad(lambda w: float(jonswap_spectrum(np.array([w]), hs, tp, gamma)[0]), 0.0, 20.0,
+              limit=400)[0]
+    # DNV's A_gamma normalises to within ~1 % over 1..7 (measured 0, 0.24 %, 1.75 %)
+    assert m0 == pytest.approx(hs**2 / 16.0, rel=tol)
+    w = np.linspace(0.05, 3.0, 200001)
+    assert w[np.argmax(jonswap_spectrum(w, hs, tp, gamma))] == pytest.approx(2 * math.pi / tp,
+                                                                              abs=2e-5)
+
+
+def test_jonswap_record_has_the_spectrums_variance_and_peak():
+    from scipy.signal import welch
+
+    from tlp_tether_sim.model.waves import jonswap_spectrum
+
+    hs, tp = 6.0, 10.0
+    sea = WaveField.jonswap(hs, tp, depth=325.0, components=400, seed=5)
+    t = np.arange(0.0, 20000.0, 0.25)
+    eta = sea.elevation(t)
+    m0 = 0.999 * np.trapezoid(jonswap_spectrum(np.linspace(0, 6, 60001), hs, tp),
+                              np.linspace(0, 6, 60001))
+    assert sea.variance == pytest.approx(m0, rel=1e-3)
+    assert np.var(eta) == pytest.approx(m0, rel=0.03)  # one finite record
+    f, pxx = welch(eta, fs=4.0, nperseg=8192)
+    assert 2 * math.pi * f[np.argmax(pxx)] == pytest.approx(2 * math.pi / tp, rel=0.04)
+
+
+def test_spectrum_choice_is_live_and_the_papers_presets_keep_pm():
+    from tlp_tether_sim.model import Stepper, load_preset
+
+    for name in ("tether", "lab_beam"):
+        assert load_preset(name).spectrum == "pierson_moskowitz"
+    s = Stepper(load_preset("tether", nodes=8))
+    pm = s.waves.omega.copy()
+    s.update(spectrum="jonswap", peak_period=14.0)
+    assert not np.allclose(s.waves.omega, pm)
+    assert s.waves.variance == pytest.approx(15.0**2 / 16 * 0.999, rel=5e-3)
+    s.step()
+    assert s.status == "running"

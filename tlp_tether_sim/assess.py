@@ -9,9 +9,10 @@ statistic (its p-value is optimistic, because the parameters come from the same 
 the correlation coefficient of the Gumbel probability plot (``scipy.stats.probplot``).
 
 ``python -m tlp_tether_sim assess fatigue --scatter FILE``: every sea state of a scatter
-diagram is run (the Pierson-Moskowitz sea of its Hs: JONSWAP and Tp come with the issue on
-seas), rainflow and Miner at every section (streaming), and the damages are combined by each
-sea state's share of the year: D_year = sum_i f_i (T_year / T_sim,i) D_i. The fatigue life
+diagram is run (a JONSWAP sea of its Hs and Tp, DNV-RP-C205 3.5.5, with the file's
+``peak_enhancement``; a state without Tp is the Pierson-Moskowitz sea of its Hs), rainflow and
+Miner at every section (streaming), and the damages are combined by each sea state's share of
+the year: D_year = sum_i f_i (T_year / T_sim,i) D_i. The fatigue life
 is 1 / D_year at the most damaged section, the design life that divided by the design fatigue
 factor (DNV-RP-C203 S-N curve, SCF and DFF as parameters).
 """
@@ -116,7 +117,7 @@ def plot_storm(result: dict[str, Any], path: Path) -> Path:
 # ---- fatigue over a scatter diagram --------------------------------------------------------------
 _SEA_KEYS = {"significant_wave_height", "peak_period", "probability", "hours_per_year", "name"}
 _FILE_KEYS = {"curve", "stress_concentration_factor", "design_fatigue_factor", "duration",
-              "seeds", "sea_states", "description"}
+              "seeds", "sea_states", "description", "peak_enhancement"}
 
 
 def read_scatter(path: Path) -> dict[str, Any]:
@@ -148,8 +149,13 @@ def read_scatter(path: Path) -> dict[str, Any]:
         if not (math.isfinite(share) and share > 0) or not (math.isfinite(hs) and hs >= 0):
             raise ParameterError(f"{where}: sea state {k}: Hs = {hs!r} m must be >= 0 and its "
                                  f"share of the year = {share!r} > 0, both finite")
+        tp = s.get("peak_period")
+        sea = ({"spectrum": "pierson_moskowitz"} if tp is None else
+               {"spectrum": "jonswap", "peak_period": float(tp),
+                "peak_enhancement": float(doc.get("peak_enhancement", 3.3))})
         states.append({"name": str(s.get("name", f"Hs {hs:g} m")), "significant_wave_height": hs,
-                       "peak_period": s.get("peak_period"), "share_of_year": share})
+                       "peak_period": tp, "share_of_year": share,
+                       "sea": {"significant_wave_height": hs, **sea}})
     total = sum(s["share_of_year"] for s in states)
     if total > 1.0 + 1e-9:
         raise ParameterError(f"{where}: the sea states add up to {total:.6g} of a year (> 1)")
@@ -183,10 +189,10 @@ def fatigue(scatter: dict[str, Any], params: TetherParameters, *, preset: str,
            "stress_concentration_factor": scatter["stress_concentration_factor"],
            "design_fatigue_factor": scatter["design_fatigue_factor"]}
     params = params.replace(**fat)  # validates the file's values
+    for s in scatter["sea_states"]:  # refuse a bad Tp or gamma before anything runs
+        params.replace(**s["sea"])
     tasks = [make_task(preset=preset, config=config, duration=scatter["duration"], seed=seed,
-                       changes={**changes, **fat,
-                                "significant_wave_height": s["significant_wave_height"]},
-                       label=s["name"], fatigue=True)
+                       changes={**changes, **fat, **s["sea"]}, label=s["name"], fatigue=True)
              for s in scatter["sea_states"] for seed in range(1, scatter["seeds"] + 1)]
     results = run_tasks(tasks, workers=workers, dask_address=dask_address, progress=progress,
                         desc="fatigue")
@@ -209,7 +215,8 @@ def fatigue(scatter: dict[str, Any], params: TetherParameters, *, preset: str,
     return {"curve": scatter["curve"], "thickness_m": params.wall_thickness,
             "stress_concentration_factor": scatter["stress_concentration_factor"],
             "design_fatigue_factor": scatter["design_fatigue_factor"],
-            "spectrum": "Pierson-Moskowitz of each Hs (peak_period is not used yet)",
+            "spectrum": "JONSWAP (DNV-RP-C205 3.5.5) of each Hs and Tp; Pierson-Moskowitz of Hs "
+                        "where no Tp is given",
             "duration_per_state_s": scatter["duration"], "seeds": scatter["seeds"],
             "share_of_year_covered": scatter["share_of_year"],
             "section_x_m": float(x[combined["section"]]), "x_m": x.tolist(),

@@ -170,6 +170,15 @@ SPECS: tuple[Spec, ...] = (
     # --- sea state ---------------------------------------------------------------------------
     Spec("significant_wave_height", float, "m", "Significant wave height H_s (0 for calm water)",
          default=0.0, **_NONNEG, live=True),
+    Spec("spectrum", str, "-",
+         "Sea spectrum: 'pierson_moskowitz' (the paper's, from H_s alone) or 'jonswap' "
+         "(DNV-RP-C205 3.5.5, with peak_period and peak_enhancement)",
+         default="pierson_moskowitz", choices=("pierson_moskowitz", "jonswap"), live=True),
+    Spec("peak_period", float, "s", "Spectral peak period T_p of the JONSWAP sea", default=12.0,
+         low=1.0, high=40.0, live=True),
+    Spec("peak_enhancement", float, "-",
+         "JONSWAP peak enhancement factor gamma (DNV-RP-C205: 1 to 7; 1 is Pierson-Moskowitz)",
+         default=3.3, low=1.0, high=7.0, live=True),
     Spec("wave_components", int, "-", "Number P of equal-area wave components", default=100,
          low=1, high=10000),
     Spec("wave_energy_fraction", float, "-",
@@ -250,6 +259,9 @@ class TetherParameters:
     inertia_coefficient: float = 2.0
     added_mass_coefficient: float = 1.0
     significant_wave_height: float = 0.0
+    spectrum: str = "pierson_moskowitz"
+    peak_period: float = 12.0
+    peak_enhancement: float = 3.3
     wave_components: int = 100
     wave_energy_fraction: float = 0.999
     wave_seed: int = 1

@@ -402,15 +402,20 @@ class Stepper:
         self.beam = Beam.from_parameters(self.params)
         self._make_limits()
         self._energy_ref = None
-        if any(getattr(old, k) != getattr(self.params, k)
-               for k in ("significant_wave_height", "wave_seed")):
+        if any(getattr(old, k) != getattr(self.params, k) for k in (
+                "significant_wave_height", "wave_seed", "spectrum", "peak_period",
+                "peak_enhancement")):
             self._make_waves()
 
     def _make_waves(self) -> None:
         p = self.params
-        self.waves = WaveField.pierson_moskowitz(
-            p.significant_wave_height, depth=p.water_depth, components=p.wave_components,
-            energy_fraction=p.wave_energy_fraction, seed=p.wave_seed, gravity=p.gravity)
+        common = dict(depth=p.water_depth, components=p.wave_components,
+                      energy_fraction=p.wave_energy_fraction, seed=p.wave_seed, gravity=p.gravity)
+        if p.spectrum == "jonswap":
+            self.waves = WaveField.jonswap(p.significant_wave_height, p.peak_period,
+                                           peak_enhancement=p.peak_enhancement, **common)
+        else:
+            self.waves = WaveField.pierson_moskowitz(p.significant_wave_height, **common)
         self._hor, self._ver = self.waves.depth_factors(self.beam.wet_height)
         dry = self.beam.wet_length <= 0.0
         self._hor[dry] = 0.0

@@ -1,4 +1,4 @@
-"""Random seas: Pierson-Moskowitz spectrum, Borgman's equal-area components, linear kinematics.
+"""Random seas: Pierson-Moskowitz and JONSWAP spectra, equal-area components, linear kinematics.
 
 The sea is a sum of P linear (Airy) components of equal energy (Borgman's method, the paper's
 eqs. 2-3). Each component gets its own random phase drawn from a seeded generator (the paper
@@ -99,6 +99,66 @@ def equal_area_frequencies(significant_wave_height: float, components: int, *,
     return edges, band_variance
 
 
+def jonswap_spectrum(omega: ArrayLike, significant_wave_height: float, peak_period: float,
+                     peak_enhancement: float = 3.3) -> NDArray:
+    """JONSWAP elevation spectrum in the form of DNV-RP-C205 (2010) eq. 3.5.5 [m^2 s/rad].
+
+    S_J = A_gamma S_PM gamma^exp(-(omega - omega_p)^2 / (2 sigma^2 omega_p^2)), with the
+    Pierson-Moskowitz form of the peak frequency S_PM = 5/16 H_s^2 omega_p^4 omega^-5
+    exp(-5/4 (omega/omega_p)^-4), omega_p = 2 pi / T_p, sigma = 0.07 (omega <= omega_p) or
+    0.09, and the normalising factor A_gamma = 1 - 0.287 ln(gamma) (DNV: valid for
+    1 <= gamma <= 7; the integral is then H_s^2/16 to within about 1 %).
+
+    Parameters
+    ----------
+    omega : array_like
+        Angular frequencies [rad/s], any shape; S = 0 for omega <= 0.
+    significant_wave_height : float
+        H_s [m].
+    peak_period : float
+        T_p [s].
+    peak_enhancement : float
+        gamma [-]; 1 gives the Pierson-Moskowitz spectrum of that T_p.
+    """
+    w = np.asarray(omega, dtype=float)
+    out = np.zeros_like(w)
+    if significant_wave_height <= 0.0:
+        return out
+    wp = 2.0 * math.pi / peak_period
+    pos = w > 0
+    x = w[pos]
+    pm = 5.0 / 16.0 * significant_wave_height**2 * wp**4 * x**-5 * np.exp(-1.25 * (x / wp) ** -4)
+    sigma = np.where(x <= wp, 0.07, 0.09)
+    peak = peak_enhancement ** np.exp(-((x - wp) ** 2) / (2.0 * sigma**2 * wp**2))
+    out[pos] = (1.0 - 0.287 * math.log(peak_enhancement)) * pm * peak
+    return out
+
+
+def equal_area_bands(spectrum, omega_peak: float, components: int, *,
+                     energy_fraction: float = 0.999) -> tuple[NDArray, float]:
+    """Equal-area band edges of any spectrum, from its cumulative integral (numerically).
+
+    The spectrum is integrated on a fine grid from 0 to 20 omega_peak (the tail beyond holds
+    less than 1e-7 of the energy for omega^-5 spectra); the cut-off holds ``energy_fraction``
+    of it, and the P bands between 0 and the cut-off hold equal parts.
+
+    Returns
+    -------
+    edges : ndarray, shape (P + 1,)
+        Band edges, 0 .. omega_cut [rad/s].
+    band_variance : float
+        Elevation variance in each band [m^2].
+    """
+    grid = np.linspace(0.0, 20.0 * omega_peak, 200001)
+    dens = spectrum(grid)
+    cum = np.concatenate(([0.0], np.cumsum(0.5 * (dens[1:] + dens[:-1]) * np.diff(grid))))
+    total = energy_fraction * cum[-1]
+    levels = total * np.arange(components + 1) / components
+    edges = np.interp(levels, cum, grid)
+    edges[0] = 0.0
+    return edges, total / components
+
+
 def wavenumber(omega: ArrayLike, depth: float, gravity: float = 9.81) -> NDArray:
     """Solve the finite-depth dispersion relation omega^2 = g k tanh(k d) for k [rad/m].
 
@@ -179,6 +239,29 @@ class WaveField:
             return cls(zeros, zeros.copy(), zeros.copy(), phase, depth, 0.0, seed)
         edges, band_var = equal_area_frequencies(
             significant_wave_height, components, energy_fraction=energy_fraction, gravity=gravity)
+        omega = 0.5 * (edges[1:] + edges[:-1])
+        k = wavenumber(omega, depth, gravity)
+        amplitude = np.full(components, math.sqrt(2.0 * band_var))
+        return cls(omega, k, amplitude, phase, depth, significant_wave_height, seed)
+
+    @classmethod
+    def jonswap(cls, significant_wave_height: float, peak_period: float, *, depth: float,
+                peak_enhancement: float = 3.3, components: int = 100,
+                energy_fraction: float = 0.999, seed: int = 1,
+                gravity: float = 9.81) -> "WaveField":
+        """Draw a JONSWAP sea (DNV-RP-C205 3.5.5) of H_s [m] and T_p [s] over depth d [m].
+
+        Same equal-area discretisation (numerical here), cut-off and seeded phases as
+        :meth:`pierson_moskowitz`: the same seed draws the same phases.
+        """
+        rng = np.random.default_rng(seed)
+        phase = rng.uniform(0.0, 2.0 * math.pi, components)
+        if significant_wave_height <= 0.0 or gravity <= 0.0:
+            zeros = np.zeros(components)
+            return cls(zeros, zeros.copy(), zeros.copy(), phase, depth, 0.0, seed)
+        edges, band_var = equal_area_bands(
+            lambda w: jonswap_spectrum(w, significant_wave_height, peak_period, peak_enhancement),
+            2.0 * math.pi / peak_period, components, energy_fraction=energy_fraction)
         omega = 0.5 * (edges[1:] + edges[:-1])
         k = wavenumber(omega, depth, gravity)
         amplitude = np.full(components, math.sqrt(2.0 * band_var))
