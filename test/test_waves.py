@@ -156,3 +156,73 @@ def test_spectrum_choice_is_live_and_the_papers_presets_keep_pm():
     assert s.waves.variance == pytest.approx(15.0**2 / 16 * 0.999, rel=5e-3)
     s.step()
     assert s.status == "running"
+
+
+# ---- steady current ---------------------------------------------------------------------------
+def _current_closed_form(p, q_line):
+    """Tip deflection of EI v'''' - T v'' = q (uniform T and q) with v(0) = 0,
+    EI v''(0) = K v'(0), v''(L) = 0 and T v'(L) - EI v'''(L) = 0 (free top, vertical T)."""
+    ei, t, k, length = p.bending_stiffness, p.tension, p.base_spring_stiffness, p.length
+    lam = math.sqrt(t / ei)
+    sh, ch = math.sinh(lam * length), math.cosh(lam * length)
+    # v = A + B x + C cosh(lam x) + D sinh(lam x) - q x^2 / (2T)
+    rows = [[1, 0, 1, 0],
+            [0, -k, ei * lam**2, -k * lam],                      # EI v''(0) - K v'(0) = q EI/T
+            [0, 0, lam**2 * ch, lam**2 * sh],                     # v''(L) = q/T
+            [0, t, 0, 0]]                                          # T v'(L) - EI v'''(L) = 0
+    rhs = [0.0, q_line * ei / t, q_line / t, q_line * length]
+    a, b, c, d = np.linalg.solve(np.array(rows, dtype=float), rhs)
+    return a + b * length + c * ch + d * sh - q_line * length**2 / (2 * t)
+
+
+def test_uniform_current_deflects_the_tether_as_a_tensioned_beam_under_uniform_load():
+    from tlp_tether_sim.model import Stepper, load_preset
+
+    errors = []
+    for nodes in (50, 100):
+        # no weight or buoyancy (gravity 0): uniform tension; fully submerged: uniform drag
+        p = load_preset("tether", nodes=nodes, gravity=0.0, significant_wave_height=0.0,
+                        current_speed=0.5, tension=1.0e6)
+        s = Stepper(p)
+        q_line = 0.5 * p.fluid_density * p.drag_coefficient * p.drag_diameter * 0.5 * 0.5
+        want = _current_closed_form(p, q_line)
+        errors.append(abs(s.q[-1] / want - 1))
+        assert np.allclose(s.current_drag()[:-1], q_line * p.length / nodes, rtol=1e-12)
+    assert errors[1] < 2e-5 and errors[1] < 0.35 * errors[0], errors  # measured 4.0e-6, x4
+    # the current enters the dynamics too: the tether stays at its deflected rest
+    s.advance(p.tension, steps=200)
+    assert s.q[-1] / want == pytest.approx(1.0, abs=5e-3)
+
+
+def test_current_profiles_power_and_table(tmp_path):
+    from tlp_tether_sim.model import ParameterError, load_preset
+    from tlp_tether_sim.model.current import current_velocities
+
+    p = load_preset("tether", current_speed=1.2, current_profile="power")
+    h = np.array([0.0, p.water_depth / 2, p.water_depth, p.water_depth + 5.0])
+    assert current_velocities(p, h) == pytest.approx([0.0, 1.2 * 0.5 ** (1 / 7), 1.2, 0.0])
+    table = tmp_path / "current.yaml"
+    table.write_text("profile: [[0, 1.0], [100, 0.5], [300, 0.0]]\n")
+    p = load_preset("tether", current_speed=-2.0, current_profile="table",
+                    current_table=str(table))
+    assert current_velocities(p, p.water_depth - np.array([0.0, 50.0, 200.0, 400.0])) == \
+        pytest.approx([-2.0, -1.5, -0.5, 0.0])
+    table.write_text("profile: [[10, 1.0], [5, 0.5]]\n")
+    with pytest.raises(ParameterError, match="increase"):
+        current_velocities(p, h)
+    with pytest.raises(ParameterError, match="needs current_table"):
+        current_velocities(load_preset("tether", current_profile="table"), h)
+
+
+def test_modes_json_reports_the_static_deflection_under_current():
+    import json
+    import subprocess
+    import sys
+
+    out = subprocess.run([sys.executable, "-m", "tlp_tether_sim", "modes", "--json", "--set",
+                          "current_speed=1.0"], capture_output=True, text=True, check=True)
+    report = json.loads(out.stdout)
+    assert report["static_tip_transverse_displacement_m"] > 0.05  # down-current
+    out = subprocess.run([sys.executable, "-m", "tlp_tether_sim", "modes", "--json"],
+                         capture_output=True, text=True, check=True)
+    assert json.loads(out.stdout)["static_tip_transverse_displacement_m"] == 0.0

@@ -101,8 +101,10 @@ def _json_safe(value: Any) -> Any:
 def modes_report(params: TetherParameters, count: int = 5) -> dict[str, Any]:
     """Static tip stretch and the lowest natural frequencies, as the JSON of ``modes --json``."""
     modes = natural_frequencies(Beam.from_parameters(params), params.tension)
+    static = Stepper(params.replace(initial_state="static")).q  # with the current's drag
     return _json_safe({
         "static_tip_axial_displacement_m": float(modes.static[-2]),
+        "static_tip_transverse_displacement_m": float(static[-1]),
         "transverse_frequencies_hz": [float(f) for f in modes.transverse_hz[:count]],
         "axial_frequencies_hz": [float(f) for f in modes.axial_hz[:count]],
         "nodes": params.nodes,

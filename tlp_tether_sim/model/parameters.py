@@ -70,6 +70,8 @@ class Spec:
             return "one of " + ", ".join(repr(c) for c in self.choices)
         if self.kind is bool:
             return "true or false"
+        if self.kind is str:
+            return "any text"
         left = "(" if self.low_open or math.isinf(self.low) else "["
         right = ")" if self.high_open or (math.isinf(self.high) and not self.allow_inf) else "]"
         return f"{left}{self.low:g}, {self.high:g}{right}"
@@ -179,6 +181,19 @@ SPECS: tuple[Spec, ...] = (
     Spec("peak_enhancement", float, "-",
          "JONSWAP peak enhancement factor gamma (DNV-RP-C205: 1 to 7; 1 is Pierson-Moskowitz)",
          default=3.3, low=1.0, high=7.0, live=True),
+    Spec("current_speed", float, "m/s",
+         "Steady current at the surface along the wave direction (signed: + down-wave); it "
+         "enters the Morison drag through the relative velocity", default=0.0, low=-5.0,
+         high=5.0, live=True),
+    Spec("current_profile", str, "-",
+         "Current profile over depth: 'uniform', 'power' (U0 (h/d)^current_exponent) or "
+         "'table' (fractions of U0 against depth in current_table)", default="uniform",
+         choices=("uniform", "power", "table")),
+    Spec("current_exponent", float, "-", "Exponent of the power-law current profile",
+         default=1.0 / 7.0, low=0.0, low_open=True, high=1.0),
+    Spec("current_table", str, "-",
+         "YAML file of the 'table' current profile: profile: [[depth_m, fraction], ...]",
+         default=""),
     Spec("wave_components", int, "-", "Number P of equal-area wave components", default=100,
          low=1, high=10000),
     Spec("wave_energy_fraction", float, "-",
@@ -262,6 +277,10 @@ class TetherParameters:
     spectrum: str = "pierson_moskowitz"
     peak_period: float = 12.0
     peak_enhancement: float = 3.3
+    current_speed: float = 0.0
+    current_profile: str = "uniform"
+    current_exponent: float = 1.0 / 7.0
+    current_table: str = ""
     wave_components: int = 100
     wave_energy_fraction: float = 0.999
     wave_seed: int = 1

@@ -33,9 +33,10 @@ def _to_lapack(band: np.ndarray) -> np.ndarray:
     return ab
 
 
-def static_equilibrium(beam: Beam, tension: float, *, tip_force: float = 0.0, tol: float = 1e-12,
+def static_equilibrium(beam: Beam, tension: float, *, tip_force: float = 0.0,
+                       lateral: np.ndarray | None = None, tol: float = 1e-12,
                        max_iter: int = 50) -> np.ndarray:
-    """Solve f_int(q) = loads + T e_u(L) + F e_v(L) by Newton's method (no waves).
+    """Solve f_int(q) = loads + T e_u(L) + F e_v(L) + f_lat by Newton's method (no waves).
 
     Parameters
     ----------
@@ -45,6 +46,8 @@ def static_equilibrium(beam: Beam, tension: float, *, tip_force: float = 0.0, to
         End tension T [N].
     tip_force : float
         Horizontal force F on the top node [N] (0: the straight equilibrium).
+    lateral : ndarray, shape (N,), optional
+        Horizontal force on the nodes 1..N [N], e.g. the drag of a steady current.
 
     Returns
     -------
@@ -60,7 +63,8 @@ def static_equilibrium(beam: Beam, tension: float, *, tip_force: float = 0.0, to
     n = beam.nodes
     # with a tip force, start from the straight equilibrium: at q = 0 the tension's geometric
     # stiffness is not there yet, and a pinned anchor would leave a mechanism
-    q = static_equilibrium(beam, tension, tol=tol, max_iter=max_iter) if tip_force else np.zeros(2 * n)
+    bent = bool(tip_force) or (lateral is not None and np.any(lateral != 0.0))
+    q = static_equilibrium(beam, tension, tol=tol, max_iter=max_iter) if bent else np.zeros(2 * n)
     force = np.zeros(2 * n)
     for _ in range(max_iter):
         internal_force(q, n, beam.h, p.axial_stiffness, p.bending_stiffness,
@@ -68,6 +72,8 @@ def static_equilibrium(beam: Beam, tension: float, *, tip_force: float = 0.0, to
         rhs = beam.load - force
         rhs[-2] += tension
         rhs[-1] += tip_force
+        if lateral is not None:
+            rhs[1::2] += lateral
         if p.tension_direction == "follower":
             rhs[-1] += tension * (q[-1] - q[-3]) / beam.h
         ab = _to_lapack(tangent_band(beam, q, tension))

@@ -29,6 +29,7 @@ from numba import njit
 
 from .banded import HALF_BANDWIDTH, band_lu, band_solve
 from .beam import Beam, add_section_forces, add_tangent, stress_profile
+from .current import current_velocities
 from .morison import morison_load
 from .parameters import SPEC_BY_NAME, ParameterError, TetherParameters
 from .statics import static_equilibrium
@@ -340,7 +341,7 @@ class Stepper:
         self._alpha = generalized_alpha_coefficients(params.rho_infinity)
         n = params.nodes
         self._work = np.zeros((5, 2 * n))
-        self._nwork = np.zeros((7, max(n, params.wave_components)))
+        self._nwork = np.zeros((7, max(n, params.wave_components + 1)))  # + the current
         self._band = np.zeros((2 * n, 2 * HALF_BANDWIDTH + 1))
         self._profile = np.zeros((3, n + 1))
         self._make_limits()
@@ -362,7 +363,7 @@ class Stepper:
         self.tension = p.tension
         n = p.nodes
         if p.initial_state == "static":
-            self.q = static_equilibrium(self.beam, self.tension)
+            self.q = static_equilibrium(self.beam, self.tension, lateral=self.current_drag())
         else:
             self.q = np.zeros(2 * n)
         self.qd = np.zeros(2 * n)
@@ -404,7 +405,7 @@ class Stepper:
         self._energy_ref = None
         if any(getattr(old, k) != getattr(self.params, k) for k in (
                 "significant_wave_height", "wave_seed", "spectrum", "peak_period",
-                "peak_enhancement")):
+                "peak_enhancement", "current_speed")):
             self._make_waves()
 
     def _make_waves(self) -> None:
@@ -416,18 +417,33 @@ class Stepper:
                                            peak_enhancement=p.peak_enhancement, **common)
         else:
             self.waves = WaveField.pierson_moskowitz(p.significant_wave_height, **common)
-        self._hor, self._ver = self.waves.depth_factors(self.beam.wet_height)
+        hor, ver = self.waves.depth_factors(self.beam.wet_height)
         dry = self.beam.wet_length <= 0.0
-        self._hor[dry] = 0.0
-        self._ver[dry] = 0.0
+        hor[dry] = 0.0
+        ver[dry] = 0.0
+        w = self.waves
+        self._omega, self._phase, self._amplitude = w.omega, w.phase, w.amplitude
+        self._current = current_velocities(p, self.beam.wet_height)
+        self._current[dry] = 0.0
+        if np.any(self._current != 0.0):
+            # the steady current as one more component: omega = 0, cos(0) = 1, no elevation
+            hor = np.hstack([hor, self._current[:, None]])
+            ver = np.hstack([ver, np.zeros((len(ver), 1))])
+            self._omega = np.append(w.omega, 0.0)
+            self._phase = np.append(w.phase, 0.0)
+            self._amplitude = np.append(w.amplitude, 0.0)
+        self._hor, self._ver = np.ascontiguousarray(hor), np.ascontiguousarray(ver)
 
+    def current_drag(self) -> np.ndarray:
+        """Drag of the steady current on the tether at rest, per node, shape (N,) [N]."""
+        return self.beam.drag * np.abs(self._current) * self._current
     def acceleration(self, q: np.ndarray, qd: np.ndarray, t: float, tension: float) -> np.ndarray:
         """Solve the equations of motion for q_tt at a given state, shape (2N,) [m/s^2]."""
         b, p = self.beam, self.params
         n = p.nodes
         kin = np.zeros((4, n))
-        cbuf, sbuf = np.zeros(p.wave_components), np.zeros(p.wave_components)
-        node_kinematics(t, self.waves.omega, self.waves.phase, self._hor, self._ver,
+        cbuf, sbuf = np.zeros(len(self._omega)), np.zeros(len(self._omega))
+        node_kinematics(t, self._omega, self._phase, self._hor, self._ver,
                         kin[0], kin[1], kin[2], kin[3], cbuf, sbuf)
         res, w_rel, zero = np.zeros(2 * n), np.zeros(n), np.zeros(2 * n)
         residual(q, qd, zero, tension, *self._model_args(), kin[0], kin[1], kin[2], kin[3], res,
@@ -509,7 +525,7 @@ class Stepper:
         tol, max_iter = self._tolerance()
         done, iters, code = run_steps(
             tensions, self.q, self.qd, self.qdd, self.time, p.time_step, *self._model_args(),
-            self.waves.omega, self.waves.phase, self.waves.amplitude, self._hor,
+            self._omega, self._phase, self._amplitude, self._hor,
             self._ver, am, af, beta, gamma, tol, max_iter, self._limits, p.youngs_modulus,
             p.outer_diameter, b.ghost_ratio, self._work, self._nwork, self._band, self._profile,
             record, totals, self._envelope)
@@ -552,7 +568,7 @@ class Stepper:
         tol, max_iter = self._tolerance()
         code = gen_alpha_step(
             self.q, self.qd, self.qdd, self.time, p.time_step, self.tension, *self._model_args(),
-            self.waves.omega, self.waves.phase, self._hor, self._ver, am, af, beta,
+            self._omega, self._phase, self._hor, self._ver, am, af, beta,
             gamma, tol, max_iter, self._limits, self._work, self._nwork, self._band)
         if code >= 0:
             self.steps += 1
@@ -574,8 +590,9 @@ class Stepper:
         diverging solution.
         """
         p = self.params
-        if self.waves.variance > 0.0 or p.tension_direction == "follower":
-            return True  # waves put energy in; a follower load is not conservative
+        if (self.waves.variance > 0.0 or p.tension_direction == "follower"
+                or np.any(self._current != 0.0)):
+            return True  # waves and current put energy in; a follower load is not conservative
         floor = 0.5 * p.axial_stiffness * p.length * 1e-12
         if self._energy_ref is None:  # first check at these inputs: the reference
             self._energy_min = self._potential(static_equilibrium(self.beam, self.tension))

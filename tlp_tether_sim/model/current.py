@@ -1,0 +1,68 @@
+"""Steady current along the wave direction: its speed at every node (no rclpy).
+
+The current adds to the horizontal particle velocity in the Morison drag (relative velocity),
+so it is passed to the compiled step as one more "wave component" of zero frequency and zero
+elevation amplitude whose horizontal velocity factor is U(z): the kernels need nothing new.
+
+Profiles (``current_profile``), with U_0 = ``current_speed`` at the surface (signed: + is
+down-wave) and h the height above the sea bed, d the water depth:
+
+* ``uniform``: U = U_0;
+* ``power``: U = U_0 (h / d)^alpha, alpha = ``current_exponent`` (1/7 by default);
+* ``table``: U = U_0 f(d - h), f interpolated linearly in a YAML file ``current_table``:
+  ``profile: [[depth below the surface [m], fraction of U_0 [-]], ...]`` (held constant
+  beyond its ends).
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import yaml
+
+from .parameters import ParameterError, TetherParameters
+
+
+def read_current_table(path: str | Path) -> tuple[np.ndarray, np.ndarray]:
+    """(depths [m], fractions [-]) of a current table file, depths increasing."""
+    where = f"current_table {path}"
+    try:
+        doc = yaml.safe_load(Path(path).read_text(encoding="utf-8"))
+    except OSError as err:
+        raise ParameterError(f"{where}: cannot read it ({err.strerror})") from None
+    except yaml.YAMLError as err:
+        raise ParameterError(f"{where}: not valid YAML ({err})") from None
+    rows = doc.get("profile") if isinstance(doc, dict) else None
+    try:
+        table = np.array(rows, dtype=float)
+    except (TypeError, ValueError):
+        table = np.zeros((0,))
+    if table.ndim != 2 or table.shape[1] != 2 or len(table) < 1 or not np.all(np.isfinite(table)):
+        raise ParameterError(f"{where}: expected 'profile: [[depth_m, fraction], ...]'")
+    if np.any(np.diff(table[:, 0]) <= 0) or table[0, 0] < 0:
+        raise ParameterError(f"{where}: depths must start at >= 0 m and increase")
+    return table[:, 0], table[:, 1]
+
+
+def current_velocities(params: TetherParameters, heights: np.ndarray) -> np.ndarray:
+    """Current speed at heights above the sea bed [m] -> [m/s], same shape (0 above the SWL).
+
+    Raises
+    ------
+    ParameterError
+        If the table file is missing or malformed.
+    """
+    p = params
+    h = np.asarray(heights, dtype=float)
+    wet = h <= p.water_depth
+    if p.current_profile == "uniform":
+        u = np.full(h.shape, p.current_speed)
+    elif p.current_profile == "power":
+        u = p.current_speed * np.clip(h / p.water_depth, 0.0, 1.0) ** p.current_exponent
+    else:
+        if not p.current_table:
+            raise ParameterError("current_profile 'table' needs current_table (a YAML file)")
+        depths, fractions = read_current_table(p.current_table)
+        u = p.current_speed * np.interp(p.water_depth - h, depths, fractions)
+    return np.where(wet, u, 0.0)
