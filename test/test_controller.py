@@ -12,7 +12,7 @@ from tlp_tether_sim.control import (ConstantTension, FeedbackTension, HarmonicTe
                                     run_law)
 from tlp_tether_sim.model import TONNE_FORCE, Stepper, load_preset
 from tlp_tether_sim.nodes.controller import Controller
-from tlp_tether_sim.nodes.ros_time import to_msg
+from tlp_tether_sim.nodes.ros_time import from_msg, to_msg
 from tlp_tether_sim.nodes.simulator import Simulator
 
 from ros_helpers import Probe, ros_context, spin_until
@@ -128,13 +128,18 @@ def test_closed_loop_over_ros_on_sim_time():
             ctl = _controller(ctx, mode=mode, tension=T0, use_sim_time=True)
             for n in (sim, ctl):
                 ex.add_node(n)
-            peak = [0.0]
+            peak, last = [0.0], [0.0]
+
+            def on_tip(m):
+                peak[0] = max(peak[0], abs(m.vector.x))
+                last[0] = from_msg(m.header.stamp)
+
             probe = Probe(ctx, {})
-            probe.create_subscription(Vector3Stamped, "tip_displacement",
-                                      lambda m: peak.__setitem__(0, max(peak[0], abs(m.vector.x))),
-                                      100000)
+            probe.create_subscription(Vector3Stamped, "tip_displacement", on_tip, 100000)
             ex.add_node(probe)
             assert spin_until(ex, lambda: sim.stepper.time >= duration, duration / 40.0 * 4 + 30)
+            sim.paused = True  # then drain: every message up to the last step is judged
+            assert spin_until(ex, lambda: last[0] >= sim.stepper.time - 1e-6, 30), last[0]
             results[mode] = (peak[0], sim.stepper.tension)
     offline_const, _ = _max_tip(ConstantTension(T0), load_preset("tether", tension=T0, wave_seed=3),
                                 duration)
