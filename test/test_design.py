@@ -27,9 +27,17 @@ def test_utilisation_of_a_static_case_against_a_hand_calculation():
     hand = (p.tension + wet * (p.length - h / 2)) / p.area / (0.8 * p.yield_stress)
     assert p.allowable_stress_fraction == 0.8
     assert rows[0, 8] == pytest.approx(hand, rel=1e-9)  # at rest: the static state
-    checks = design_checks(rows, p, x=s.beam.x, envelope=s.tension_envelope())
+    checks = design_checks(rows, p, x=s.beam.x, envelope=s.tension_envelope(),
+                           utilisation_envelope=s.utilisation_envelope())
     assert checks["utilisation"]["max"] == pytest.approx(hand, rel=1e-6)
     assert not checks["utilisation"]["fails"]
+    # per section: the same hand formula at every node (interior nodes: F(x_i); the top: the
+    # last segment's midpoint), its maximum at the anchor
+    per = np.array(checks["utilisation"]["per_section"]["max"])
+    x = s.beam.x
+    hand_x = (p.tension + wet * (p.length - np.concatenate(([h / 2], x[1:-1], [p.length - h / 2]))))
+    assert per == pytest.approx(hand_x / p.area / p.allowable_stress, rel=1e-6)
+    assert per.max() == pytest.approx(checks["utilisation"]["max"], rel=1e-12)
     # the tension study's largest case fails the check and is above yield
     big = load_preset("tether", significant_wave_height=0.0, tension=4.598e7)
     s, rows = _calm_run(big)

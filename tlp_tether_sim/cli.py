@@ -194,6 +194,7 @@ def cmd_simulate(args: argparse.Namespace) -> int:
         x = Beam.from_parameters(params).x
         extra["design_checks"] = design_checks(
             records, params, x=x, envelope=stepper.tension_envelope() if stepper else None,
+            utilisation_envelope=stepper.utilisation_envelope() if stepper else None,
             fatigue=fatigue if stepper else None)
     write_csv(args.out, records, params, args.every, extra)
     if len(records):

@@ -45,6 +45,7 @@ def fatigue_counter(params: TetherParameters) -> StreamingFatigue:
 
 def design_checks(records: np.ndarray, params: TetherParameters, *, x: np.ndarray,
                   envelope: tuple[np.ndarray, np.ndarray] | None = None,
+                  utilisation_envelope: np.ndarray | None = None,
                   fatigue: StreamingFatigue | None = None) -> dict[str, Any]:
     """The checks of one run, as JSON-ready values (SI units in the names).
 
@@ -58,6 +59,8 @@ def design_checks(records: np.ndarray, params: TetherParameters, *, x: np.ndarra
         Section positions from the anchor [m].
     envelope : (ndarray, ndarray), optional
         Least and largest effective tension at every section [N] (``Stepper.tension_envelope``).
+    utilisation_envelope : ndarray, shape (N + 1,), optional
+        Largest utilisation at every section (``Stepper.utilisation_envelope``).
     fatigue : StreamingFatigue, optional
         The run's counter (fed the total stress at every section).
     """
@@ -93,6 +96,10 @@ def design_checks(records: np.ndarray, params: TetherParameters, *, x: np.ndarra
             "top_note": "free top in force mode: the top carries no moment",
         },
     }
+    if utilisation_envelope is not None:
+        out["utilisation"]["per_section"] = {
+            "x_m": [float(v) for v in x], "max": [float(v) for v in utilisation_envelope],
+            "sections_failing_x_m": [float(v) for v, u in zip(x, utilisation_envelope) if u > 1.0]}
     if envelope is not None:
         out["tension"]["envelope"] = {"x_m": [float(v) for v in x],
                                       "min_n": [float(v) for v in envelope[0]],

@@ -249,7 +249,8 @@ def run_steps(tensions, q, qd, qdd, t0, dt, follower, n, h, ea, ei, k0, damping,
     """Run len(tensions) steps, writing one row of RECORD_COLUMNS per step into ``record``
     (the utilisation column empty, the effective tensions as axial stresses [Pa]: the caller
     scales them), and, when ``totals`` has rows, the total stress at every node (S, N + 1)
-    into it; ``envelope`` (2, N + 1) keeps the least and largest axial stress at every node.
+    into it; ``envelope`` (3, N + 1) keeps the least and largest axial stress and the largest
+    total stress at every node.
 
     Returns (steps done, total Newton iterations, code of the failing step or 0).
     """
@@ -285,6 +286,7 @@ def run_steps(tensions, q, qd, qdd, t0, dt, follower, n, h, ea, ei, k0, damping,
             low, high = min(low, a), max(high, a)
             envelope[0, i] = min(envelope[0, i], a)
             envelope[1, i] = max(envelope[1, i], a)
+            envelope[2, i] = max(envelope[2, i], profile[2, i])
         record[s, 9] = low
         record[s, 10] = high
         # flex-joint rotations: v'(0) from the spring's ghost node, v'(L) at the free top;
@@ -373,8 +375,8 @@ class Stepper:
         self.status = "running"
         self.message = ""
         self._energy_ref: float | None = None
-        self._envelope = np.empty((2, n + 1))
-        self._envelope[0], self._envelope[1] = np.inf, -np.inf
+        self._envelope = np.empty((3, n + 1))
+        self._envelope[0], self._envelope[1:] = np.inf, -np.inf
         self.qdd = self.acceleration(self.q, self.qd, self.time, self.tension)
 
     def set_state(self, q: np.ndarray, qd: np.ndarray, *, time: float = 0.0) -> None:
@@ -638,6 +640,11 @@ class Stepper:
         """Least and largest effective tension at the nodes 0..N over the steps run by
         :meth:`advance` since the last reset, each shape (N + 1,) [N]."""
         return self._envelope[0] * self.params.area, self._envelope[1] * self.params.area
+
+    def utilisation_envelope(self) -> np.ndarray:
+        """Largest utilisation at the nodes 0..N over the steps run by :meth:`advance` since the
+        last reset, shape (N + 1,) [-]."""
+        return self._envelope[2] / self.params.allowable_stress
 
     def utilisation(self) -> tuple[float, float]:
         """(largest utilisation, least axial force) over the length now.
