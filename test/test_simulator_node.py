@@ -456,3 +456,17 @@ def test_clock_is_published_once_per_step_taken():
         assert len(times) > 50
         steps = np.round(np.array(times) / sim.params.time_step)
         assert np.all(np.diff(steps) == 1)  # every step once (the old node: each value ~4 times)
+
+
+def test_live_current_with_a_missing_table_is_refused_with_the_reason():
+    from tlp_tether_sim.model import ParameterError
+
+    with ros_context() as (ctx, ex):
+        with pytest.raises(ParameterError, match="current_table"):
+            make_sim(ctx, current_profile="table", current_table="/nonexistent/c.yaml",
+                     current_speed=0.5)
+        sim = make_sim(ctx, real_time_factor=0.0, current_profile="table")
+        ex.add_node(sim)
+        result = sim.set_parameters([Parameter("current_speed", value=0.5)])[0]
+        assert not result.successful and "needs current_table" in result.reason
+        assert sim.params.current_speed == 0.0 and sim.stepper.status == "running"

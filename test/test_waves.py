@@ -211,7 +211,7 @@ def test_current_profiles_power_and_table(tmp_path):
     with pytest.raises(ParameterError, match="increase"):
         current_velocities(p, h)
     with pytest.raises(ParameterError, match="needs current_table"):
-        current_velocities(load_preset("tether", current_profile="table"), h)
+        current_velocities(load_preset("tether", current_profile="table", current_speed=1.0), h)
 
 
 def test_modes_json_reports_the_static_deflection_under_current():

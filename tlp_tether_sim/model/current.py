@@ -55,6 +55,8 @@ def current_velocities(params: TetherParameters, heights: np.ndarray) -> np.ndar
     """
     p = params
     h = np.asarray(heights, dtype=float)
+    if p.current_speed == 0.0:  # no current: no table needed
+        return np.zeros(h.shape)
     wet = h <= p.water_depth
     if p.current_profile == "uniform":
         u = np.full(h.shape, p.current_speed)

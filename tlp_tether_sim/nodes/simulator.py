@@ -44,6 +44,7 @@ from std_srvs.srv import SetBool, Trigger
 from ..analysis.design import SECONDS_PER_YEAR, UNLOADING_BASIS, fatigue_counter
 from ..control.guard import TensionGuard
 from ..model import ParameterError, SimulationError, Stepper, TetherParameters
+from ..model.current import current_velocities
 from ..model.parameters import SPECS
 from ..model.presets import PRESETS, load_preset
 from .. import interface as ifc
@@ -392,6 +393,8 @@ class Simulator(Node):
         changes = {p.name: p.value for p in params if p.name in self.params.to_dict()}
         try:
             candidate = self.params.replace(**changes)
+            if "current_speed" in changes:  # a table profile reads its file: check it now
+                current_velocities(candidate, self.stepper.beam.wet_height)
         except ParameterError as err:
             return SetParametersResult(successful=False, reason=str(err))
         if any(name in changes for name in LIMITS):
