@@ -53,7 +53,7 @@ from .ros_parameters import declare_specs, refuse_unknown_overrides
 from .spin import spin_node
 from .ros_time import to_msg
 
-TICK_PERIOD = 0.005  # s of wall time between pacing callbacks
+TICK_PERIOD = 0.02  # s of wall time between pacing callbacks
 DAMAGE_SAMPLE = 10.0  # s of sim time between samples of the live fatigue damage
 LIMITS = ("tension_min", "tension_max")
 
