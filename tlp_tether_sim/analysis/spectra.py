@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import numpy as np
-from scipy import signal
 
 
 def resample_uniform(time: np.ndarray, values: np.ndarray) -> tuple[np.ndarray, float]:
@@ -24,6 +23,8 @@ def psd(time: np.ndarray, values: np.ndarray, *, segment_seconds: float | None =
     pxx : ndarray
         PSD [unit^2 / Hz].
     """
+    from scipy import signal  # 0.5 s to import: only when a spectrum is asked for
+
     x, dt = resample_uniform(time, values)
     n = len(x)
     if segment_seconds is None:  # four segments (seven with the overlap), at least 256 samples
@@ -35,8 +36,10 @@ def psd(time: np.ndarray, values: np.ndarray, *, segment_seconds: float | None =
 
 def dominant_frequencies(time: np.ndarray, values: np.ndarray, count: int = 3) -> list[float]:
     """Frequencies of the ``count`` highest local maxima of the PSD [Hz], strongest first."""
+    from scipy.signal import find_peaks
+
     f, p = psd(time, values)
-    peaks, _ = signal.find_peaks(p)
+    peaks, _ = find_peaks(p)
     if len(peaks) == 0:
         return [float(f[np.argmax(p)])]
     order = peaks[np.argsort(p[peaks])[::-1]]
