@@ -19,6 +19,8 @@ import shutil
 import sqlite3
 import struct
 import time
+from collections import defaultdict
+from io import BytesIO
 from pathlib import Path
 from typing import Any
 
@@ -172,8 +174,6 @@ class BagWriter:
             w.min_timestamp, w.max_timestamp = snap["min"], snap["max"]
             if self.storage == "mcap":
                 from rosbags.rosbag2.storage_mcap import PendingChunk
-                from collections import defaultdict
-                from io import BytesIO
 
                 st = w.storage
                 name = st.bio.name

@@ -13,10 +13,13 @@ guard then turns the commanded tension into the tension applied at each step:
    the axial stress anywhere rises by at most ``rise`` dT/A and falls by at most ``fall`` dT/A
    over four periods of the first axial mode. (A continuous rod gives 2 and 0; the discrete
    lattice rings above its front, 2.7-2.9 and 0.6-0.8 on the 260 m tether.) The future peak
-   utilisation is then at most the peak of the last window (which holds the free oscillation
-   already there) plus, for every change made within that window, ``rise`` |dT| for a rise and
-   ``fall`` |dT| for a fall, over A sigma_allow; the least axial force mirrors it. The window
-   is four periods of the first axial mode (at least two steps).
+   utilisation is then bounded by the peak of the last ``PEAK_HOLD`` seconds (which holds the
+   free oscillation already there; a free oscillation of several modes beats, so a few periods
+   would not show its peak) plus, for every change made within the last window of four
+   periods of the first axial mode (at least two steps), ``rise`` |dT| for a rise and ``fall``
+   |dT| for a fall, over A sigma_allow; the least axial force mirrors it. Tested: the attack
+   of the safety issue stays below the trip level with the default slew rate and with ten
+   times it; with no slew limit at all the bound overshoots by 0.4 % (see the README).
 
 Waves raise the stress on their own; the guard only stops a command from adding to it.
 """
