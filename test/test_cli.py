@@ -92,8 +92,10 @@ def test_simulate_harmonic_law_and_fatigue_at_the_most_loaded_section(tmp_path):
     law = HarmonicTension(p.tension, 3.0e6, 6.0)
     steps = 3000
     hist = np.zeros((steps, p.nodes + 1))
-    rec = Stepper(p).advance(np.array([law.tension(k * p.time_step) for k in range(steps)]),
-                             stress_history=hist)
+    s = Stepper(p)
+    s.reset(tension=law.tension(0.0))  # as simulate starts: from the equilibrium at T(0)
+    rec = s.advance(np.array([law.tension(k * p.time_step) for k in range(steps)]),
+                    stress_history=hist)
     k = int(round(f["section_x_m"] / (p.length / p.nodes)))
     mine = miner_damage(hist[:, k], rec[-1, 0] - rec[0, 0], thickness=0.03)
     assert f["miner_damage"] == pytest.approx(mine.damage, rel=1e-9)

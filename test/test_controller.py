@@ -161,3 +161,21 @@ def test_controller_refuses_crossed_limits_at_start_up_and_live():
         result = ctl.set_parameters([Parameter("tension", value=1.0e9)])[0]
         assert not result.successful and "outside" in result.reason
         assert ctl.get_parameter("tension").value == load_preset("tether").tension
+
+
+def test_harmonic_law_starts_from_the_equilibrium_at_its_first_value():
+    from tlp_tether_sim.model import Beam, static_equilibrium
+
+    p = load_preset("tether", significant_wave_height=0.0)
+    law = HarmonicTension(p.tension, 3.0e6, 6.0)
+    s = Stepper(p)
+    rec = run_law(s, law, 10.0)
+    # no start-up step: the first tension is T0 - S, and the run started at rest under it
+    assert rec[0, 6] == pytest.approx(p.tension - 3.0e6, rel=1e-12)
+    b = Beam.from_parameters(p)
+    k = 1.0e6 / (static_equilibrium(b, p.tension + 1e6)[-2] - static_equilibrium(b, p.tension)[-2])
+    quasi_static = static_equilibrium(b, p.tension)[-2] + (rec[:, 6] - p.tension) / k
+    ringing = np.abs(rec[:, 1] - quasi_static).max() / (3.0e6 / k)
+    # what is left is the dynamic amplification at 6/28 of the first axial mode (measured
+    # 0.117); the start from T0 rang at 1.07 S/k
+    assert ringing < 0.15

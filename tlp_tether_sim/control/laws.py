@@ -126,7 +126,9 @@ def run_law(stepper, law: TensionLaw | None, duration: float, *, control_period:
             chunk_steps: int = 2000, fatigue=None, on_chunk=None) -> np.ndarray:
     """Run ``stepper`` for ``duration`` [s] under a tension law.
 
-    ``None`` holds ``stepper.params.tension``. A :class:`FeedbackTension` is asked once every
+    ``None`` holds ``stepper.params.tension``. An open-loop law whose first value differs from
+    the stepper's tension starts, on a fresh stepper, from the static equilibrium under that
+    value (no start-up step). A :class:`FeedbackTension` is asked once every
     ``control_period`` [s] and held in between (as a controller node publishing at that rate
     would), with v_dot the model's tip velocity; open-loop laws are sampled at every step and
     run at compiled speed.
@@ -156,6 +158,12 @@ def run_law(stepper, law: TensionLaw | None, duration: float, *, control_period:
     feedback = isinstance(law, FeedbackTension)
     if feedback:
         chunk_steps = max(1, int(round(control_period / dt)))
+    elif law is not None and stepper.steps == 0:
+        # start from the equilibrium under the law's first value: T0 - S cos(0) = T0 - S for
+        # the harmonic law, not T0, which would add a step and ring the axial mode
+        first = law.tension(stepper.time, 0.0, 0.0)
+        if first != stepper.tension:
+            stepper.reset(tension=first)
     rows = []
     done = 0
     while done < total:

@@ -350,19 +350,22 @@ class Stepper:
         self.reset(params.wave_seed)
 
     # ---- state ----------------------------------------------------------------------------
-    def reset(self, seed: int | None = None) -> None:
+    def reset(self, seed: int | None = None, *, tension: float | None = None) -> None:
         """Restart at t = 0 from the initial state (under ``params.tension``).
 
         Parameters
         ----------
         seed : int, optional
             Seed of the random phases; default: keep the current one.
+        tension : float, optional
+            Start from the equilibrium under this end tension instead [N] (a tension law
+            whose first value is not ``params.tension`` starts without a step).
         """
         p = self.params
         if seed is not None and seed != p.wave_seed:
             self.params = p = p.replace(wave_seed=int(seed))
         self._make_waves()
-        self.tension = p.tension
+        self.tension = p.tension if tension is None else float(tension)
         n = p.nodes
         if p.initial_state == "static":
             self.q = static_equilibrium(self.beam, self.tension, lateral=self.current_drag())
