@@ -179,3 +179,41 @@ def test_harmonic_law_starts_from_the_equilibrium_at_its_first_value():
     # what is left is the dynamic amplification at 6/28 of the first axial mode (measured
     # 0.117); the start from T0 rang at 1.07 S/k
     assert ringing < 0.15
+
+
+def test_one_tension_law_table_for_the_controller_the_cli_and_the_params_files():
+    from tlp_tether_sim.control.laws import LAW_PARAMETERS, make_law
+    from tlp_tether_sim.model.presets import CONTROLLER_ONLY
+
+    assert set(CONTROLLER_ONLY) == {"mode", "rate"} | {lp.name for lp in LAW_PARAMETERS}
+    with ros_context() as (ctx, _):
+        ctl = _controller(ctx)
+        for lp in LAW_PARAMETERS:
+            assert ctl.get_parameter(lp.name).value == lp.default
+            rng = ctl.describe_parameter(lp.name).floating_point_range[0]
+            assert (rng.from_value, rng.to_value) == (lp.low, lp.high)
+        ctl.destroy_node()
+    with pytest.raises(ValueError, match="unknown tension-law parameter"):
+        make_law("feedback", t0=1.0, treshold=2.0)
+
+
+def test_cli_feedback_law_takes_every_parameter(tmp_path):
+    import json
+    import subprocess
+    import sys
+
+    def tensions(*extra):
+        out = tmp_path / "fb.csv"
+        subprocess.run([sys.executable, "-m", "tlp_tether_sim", "simulate", "--duration", "30",
+                        "--out", str(out), "--overwrite", "--mode", "feedback", *extra],
+                       check=True, capture_output=True, text=True)
+        rows = np.loadtxt(out, delimiter=",", skiprows=1)
+        return rows[:, 6], json.loads(out.with_suffix(".json").read_text())
+
+    t_default, _ = tensions()
+    assert t_default.max() > 1.03 * t_default[0]  # the feedback raises the tension
+    # a dead band wider than any tip motion: the law never raises (the CLI dropped it before)
+    t_band, _ = tensions("--threshold", "100")
+    assert np.all(t_band == t_band[0])
+    t_cap, _ = tensions("--max-raise", "0.05", "--feedback-period", "0.5")
+    assert t_cap.max() <= 1.05 * t_cap[0] * (1 + 1e-12)

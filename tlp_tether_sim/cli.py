@@ -174,14 +174,15 @@ def write_csv(path: Path, records: np.ndarray, params: TetherParameters, every: 
 def cmd_simulate(args: argparse.Namespace) -> int:
     from .analysis.design import design_checks, fatigue_counter, format_checks
     from .control import make_law
+    from .control.laws import LAW_PARAMETERS
 
     params = load_params(args)
     output_file(args.out, args.overwrite)
     law = None
     if args.mode != "constant":
-        law = make_law(args.mode, t0=params.tension, amplitude=args.amplitude,
-                       omega=args.frequency, fraction=args.step_fraction,
-                       t_min=params.tension_min, t_max=params.tension_max)
+        law = make_law(args.mode, t0=params.tension, t_min=params.tension_min,
+                       t_max=params.tension_max,
+                       **{lp.argument: getattr(args, lp.name) for lp in LAW_PARAMETERS})
     try:
         records, stepper, fatigue = simulate(params, args.duration,
                                              progress=sys.stderr.isatty(), law=law)
@@ -411,10 +412,12 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--every", type=COUNT, default=1, help="write every K-th step (K >= 1)")
     p.add_argument("--mode", choices=("constant", "harmonic", "feedback"), default="constant",
                    help="tension law (T0 = the tension parameter)")
-    p.add_argument("--amplitude", type=NON_NEGATIVE, default=0.0, help="harmonic S [N]")
-    p.add_argument("--frequency", type=NON_NEGATIVE, default=6.0, help="harmonic omega [rad/s]")
-    p.add_argument("--step-fraction", type=_number(float, low=0.0, high=0.999, low_open=True),
-                   default=0.05, help="feedback step, fraction of T0, in (0, 0.999]")
+    from .control.laws import LAW_PARAMETERS
+
+    for lp in LAW_PARAMETERS:  # the controller node's parameters, same names and defaults
+        p.add_argument(f"--{lp.name.replace('_', '-')}", dest=lp.name,
+                       type=_number(float, low=lp.low, high=lp.high), default=lp.default,
+                       help=f"{lp.description} [{lp.unit}], in [{lp.low:g}, {lp.high:g}]")
     p.set_defaults(func=cmd_simulate)
 
     p = sub.add_parser("assess", help="design assessments: storm extremes, fatigue life")

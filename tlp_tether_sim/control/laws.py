@@ -16,6 +16,39 @@ import numpy as np
 MODES = ("constant", "harmonic", "feedback")
 
 
+@dataclass(frozen=True)
+class LawParameter:
+    """One parameter of the tension laws: the one place its name, default and range live.
+
+    ``name`` is the ROS parameter of the controller node and, with dashes, the option of
+    ``simulate``; ``argument`` is the keyword of :func:`make_law`.
+    """
+
+    name: str
+    argument: str
+    default: float
+    unit: str
+    low: float
+    high: float
+    description: str
+
+
+#: Every law parameter, shared by the controller node, the command line, sweeps and studies.
+LAW_PARAMETERS: tuple[LawParameter, ...] = (
+    LawParameter("amplitude", "amplitude", 0.0, "N", 0.0, 1e12,
+                 "Harmonic amplitude S in T0 - S cos(omega t)"),
+    LawParameter("frequency", "omega", 6.0, "rad/s", 0.0, 1e4, "Harmonic frequency omega"),
+    LawParameter("step_fraction", "fraction", 0.05, "-", 1e-6, 0.999,
+                 "Feedback step as a fraction of T0"),
+    LawParameter("threshold", "threshold", 0.0, "m", 0.0, 1e6, "Feedback dead band on |v(L)|"),
+    LawParameter("feedback_period", "period", 1.0, "s", 0.0, 1e6,
+                 "Feedback: shortest time between tension changes"),
+    LawParameter("max_raise", "max_raise", 0.5, "-", 0.0, 100.0,
+                 "Feedback: largest tension above T0, as a fraction of T0"),
+)
+_DEFAULT = {lp.argument: lp.default for lp in LAW_PARAMETERS}
+
+
 class TensionLaw(Protocol):
     """Anything with ``tension(t, v, v_dot) -> float`` [N]."""
 
@@ -80,12 +113,12 @@ class FeedbackTension:
     """
 
     t0: float
-    fraction: float = 0.05
-    threshold: float = 0.0
+    fraction: float = _DEFAULT["fraction"]
+    threshold: float = _DEFAULT["threshold"]
     t_min: float = 0.0
     t_max: float = math.inf
-    period: float = 1.0
-    max_raise: float = 0.5
+    period: float = _DEFAULT["period"]
+    max_raise: float = _DEFAULT["max_raise"]
     current: float = field(default=math.nan)
     _last_update: float = field(default=-math.inf, repr=False)
 
@@ -109,16 +142,25 @@ class FeedbackTension:
         return self.current
 
 
-def make_law(mode: str, *, t0: float, amplitude: float = 0.0, omega: float = 0.0,
-             fraction: float = 0.05, threshold: float = 0.0, t_min: float = 0.0,
-             t_max: float = math.inf, period: float = 1.0, max_raise: float = 0.5) -> TensionLaw:
-    """Build a law by name (``constant``, ``harmonic``, ``feedback``)."""
+def make_law(mode: str, *, t0: float, t_min: float = 0.0, t_max: float = math.inf,
+             **values: float) -> TensionLaw:
+    """Build a law by name (``constant``, ``harmonic``, ``feedback``).
+
+    ``values`` are :data:`LAW_PARAMETERS` by their ``argument`` (``amplitude``, ``omega``,
+    ``fraction``, ``threshold``, ``period``, ``max_raise``); the others take the table's
+    defaults. An unknown keyword is a ValueError.
+    """
+    unknown = sorted(set(values) - set(_DEFAULT))
+    if unknown:
+        raise ValueError(f"unknown tension-law parameter(s) {unknown}; known: {sorted(_DEFAULT)}")
+    v = {**_DEFAULT, **values}
     if mode == "constant":
         return ConstantTension(t0)
     if mode == "harmonic":
-        return HarmonicTension(t0, amplitude, omega)
+        return HarmonicTension(t0, v["amplitude"], v["omega"])
     if mode == "feedback":
-        return FeedbackTension(t0, fraction, threshold, t_min, t_max, period, max_raise)
+        return FeedbackTension(t0, v["fraction"], v["threshold"], t_min, t_max, v["period"],
+                               v["max_raise"])
     raise ValueError(f"mode = {mode!r}; allowed: {', '.join(MODES)}")
 
 

@@ -20,7 +20,7 @@ from std_msgs.msg import Float64
 
 from .. import interface as ifc
 from ..control import FeedbackTension, make_law
-from ..control.laws import MODES
+from ..control.laws import LAW_PARAMETERS, MODES
 from ..model import ParameterError
 from ..model.presets import PRESETS, load_preset
 from .ros_parameters import declare_specs, refuse_unknown_overrides
@@ -41,17 +41,9 @@ class Controller(Node):
             description=f"Preset whose tension and limits are the defaults: {', '.join(PRESETS)}",
             read_only=True)).value
         declare_specs(self, ("tension", "tension_min", "tension_max"), load_preset(preset).to_dict())
-        spec = (
-            ("mode", "constant", f"Tension law: {', '.join(MODES)}", None),
-            ("amplitude", 0.0, "Harmonic amplitude S in T0 - S cos(omega t) [N]", _range(0.0, 1e12)),
-            ("frequency", 6.0, "Harmonic frequency omega [rad/s]", _range(0.0, 1e4)),
-            ("step_fraction", 0.05, "Feedback step as a fraction of T0 [-]", _range(1e-6, 0.999)),
-            ("threshold", 0.0, "Feedback dead band on |v(L)| [m]", _range(0.0, 1e6)),
-            ("feedback_period", 1.0, "Feedback: shortest time between tension changes [s]",
-             _range(0.0, 1e6)),
-            ("max_raise", 0.5, "Feedback: largest tension above T0, as a fraction of T0 [-]",
-             _range(0.0, 100.0)),
-        )
+        spec = (("mode", "constant", f"Tension law: {', '.join(MODES)}", None),) + tuple(
+            (lp.name, lp.default, f"{lp.description} [{lp.unit}]", _range(lp.low, lp.high))
+            for lp in LAW_PARAMETERS)
         for name, default, text, rng in spec:
             d = ParameterDescriptor(description=text)
             if rng:
@@ -93,10 +85,8 @@ class Controller(Node):
     def _build_law(self):
         old = getattr(self, "law", None)
         law = make_law(self._value("mode"), t0=self._value("tension"),
-                       amplitude=self._value("amplitude"), omega=self._value("frequency"),
-                       fraction=self._value("step_fraction"), threshold=self._value("threshold"),
                        t_min=self._value("tension_min"), t_max=self._value("tension_max"),
-                       period=self._value("feedback_period"), max_raise=self._value("max_raise"))
+                       **{lp.argument: self._value(lp.name) for lp in LAW_PARAMETERS})
         if isinstance(law, FeedbackTension) and isinstance(old, FeedbackTension):
             law.current = min(max(old.current, law.t0), law.t_max)  # no jump on a live change
         return law
