@@ -69,13 +69,18 @@ def parse_sets(items: Sequence[str]) -> dict[str, Any]:
     return out
 
 
+def _model_changes(args: argparse.Namespace) -> dict[str, Any]:
+    """The ``--set`` and ``--nodes`` overrides by parameter name."""
+    changes = parse_sets(args.set or [])
+    if getattr(args, "nodes", None) is not None:
+        changes["nodes"] = args.nodes
+    return changes
+
+
 def load_params(args: argparse.Namespace) -> TetherParameters:
     """Parameters from ``--config`` (or ``--preset``), ``--set`` and ``--nodes``."""
-    overrides = parse_sets(args.set or [])
-    if getattr(args, "nodes", None) is not None:
-        overrides["nodes"] = args.nodes
     path = args.config or preset_path(args.preset)
-    return load_parameter_file(path, overrides)
+    return load_parameter_file(path, _model_changes(args))
 
 
 def _add_model_options(p: argparse.ArgumentParser) -> None:
@@ -300,13 +305,6 @@ def _assess_out(args: argparse.Namespace, name: str) -> Path:
         raise ParameterError(f"{folder / (name + '.json')} exists; pass --overwrite to replace it")
     folder.mkdir(parents=True, exist_ok=True)
     return folder
-
-
-def _model_changes(args: argparse.Namespace) -> dict[str, Any]:
-    changes = parse_sets(args.set or [])
-    if getattr(args, "nodes", None) is not None:
-        changes["nodes"] = args.nodes
-    return changes
 
 
 def _write_assessment(folder: Path, name: str, result: dict[str, Any], params: TetherParameters,

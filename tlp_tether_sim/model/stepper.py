@@ -123,6 +123,15 @@ def check_limits(q: np.ndarray, n: int, h: float, ea: float, limits: np.ndarray)
 
 
 @njit(cache=True)
+def flex_joint_state(q: np.ndarray, n: int, h: float, ei: float, ghost: float
+                     ) -> tuple[float, float, float]:
+    """(v'(0) from the spring's ghost node [rad], v'(L) at the free top [rad], the anchor's
+    moment EI v''(0) = K v'(0) by the boundary condition [N m])."""
+    return ((1.0 - ghost) * q[1] / (2.0 * h), (q[2 * n - 1] - q[2 * n - 3]) / h,
+            ei * (1.0 + ghost) * q[1] / (h * h))
+
+
+@njit(cache=True)
 def residual(q, qd, qdd, tension, follower, n, h, ea, ei, k0, damping, mass, rotary, load, drag,
              inertia, added, w_y, w_x, dw_y, dw_x, out, w_rel):
     """out = M qdd + f_int(q) + f_damp(q, qd) - f_ext(q, qd, qdd) [N]; w_rel (N,) gets the
@@ -289,11 +298,7 @@ def run_steps(tensions, q, qd, qdd, t0, dt, follower, n, h, ea, ei, k0, damping,
             envelope[2, i] = max(envelope[2, i], profile[2, i])
         record[s, 9] = low
         record[s, 10] = high
-        # flex-joint rotations: v'(0) from the spring's ghost node, v'(L) at the free top;
-        # the anchor's moment EI v''(0) (= K v'(0) by the boundary condition)
-        record[s, 11] = (1.0 - ghost_ratio) * q[1] / (2.0 * h)
-        record[s, 12] = (q[2 * n - 1] - q[2 * n - 3]) / h
-        record[s, 13] = ei * (1.0 + ghost_ratio) * q[1] / (h * h)
+        record[s, 11], record[s, 12], record[s, 13] = flex_joint_state(q, n, h, ei, ghost_ratio)
     return tensions.shape[0], iters, 0
 
 
@@ -627,17 +632,18 @@ class Stepper:
                        prof[0], prof[1], prof[2])
         return prof[0], prof[1], prof[2]
 
-    def stress_maxima(self) -> tuple[float, float, float]:
-        """Largest axial (signed, by magnitude), bending and total stress over the length [Pa]."""
-        axial, bending, total = self.stresses()
+    def stress_maxima(self, stresses: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None
+                      ) -> tuple[float, float, float]:
+        """Largest axial (signed, by magnitude), bending and total stress over the length [Pa]
+        (from ``stresses``, :meth:`stresses`' result, when the caller already has it)."""
+        axial, bending, total = self.stresses() if stresses is None else stresses
         return float(axial[np.argmax(np.abs(axial))]), float(bending.max()), float(total.max())
 
     def flex_joints(self) -> tuple[float, float, float]:
         """(rotation at the anchor v'(0) [rad], at the top v'(L) [rad], anchor moment
         EI v''(0) = K v'(0) [N m]) now; the same formulas as the record columns."""
-        b, q, n = self.beam, self.q, self.params.nodes
-        return ((1.0 - b.ghost_ratio) * q[1] / (2.0 * b.h), (q[2 * n - 1] - q[2 * n - 3]) / b.h,
-                self.params.bending_stiffness * (1.0 + b.ghost_ratio) * q[1] / b.h**2)
+        p, b = self.params, self.beam
+        return flex_joint_state(self.q, p.nodes, b.h, p.bending_stiffness, b.ghost_ratio)
 
     def tension_envelope(self) -> tuple[np.ndarray, np.ndarray]:
         """Least and largest effective tension at the nodes 0..N over the steps run by
@@ -649,8 +655,11 @@ class Stepper:
         last reset, shape (N + 1,) [-]."""
         return self._envelope[2] / self.params.allowable_stress
 
-    def utilisation(self) -> tuple[float, float]:
+    def utilisation(self, stresses: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None
+                    ) -> tuple[float, float]:
         """(largest utilisation, least axial force) over the length now.
+
+        ``stresses`` is :meth:`stresses`' result when the caller already has it.
 
         Returns
         -------
@@ -659,7 +668,7 @@ class Stepper:
         min_axial_force : float
             Least axial force EA (u' + v'^2/2) [N] (negative: compression).
         """
-        axial, _, total = self.stresses()
+        axial, _, total = self.stresses() if stresses is None else stresses
         p = self.params
         return float(total.max()) / p.allowable_stress, float(axial.min()) * p.area
 

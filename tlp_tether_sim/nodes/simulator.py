@@ -187,19 +187,23 @@ class Simulator(Node):
         p = self.params
         self.peak_utilisation = 0.0     # since start or reset
         self.min_tension_run = math.inf  # least effective tension since start or reset [N]
-        self._extremes = {"utilisation": 0.0, "min_tension": math.inf, "base": 0.0, "top": 0.0,
-                          "moment": 0.0}  # since the last diagnostics
+        self._extremes = self._no_extremes()  # since the last diagnostics
         self.fatigue = fatigue_counter(p)
         self._damage_samples: deque[tuple[float, np.ndarray]] = deque()
         self.damage_rate = (0.0, 0)  # [1/s] at the most loaded section, its index
         self._check_state()
 
+    @staticmethod
+    def _no_extremes() -> dict[str, float]:
+        return {"utilisation": 0.0, "min_tension": math.inf, "base": 0.0, "top": 0.0,
+                "moment": 0.0}
+
     def _check_state(self) -> None:
-        """Stresses of the state now: guard inputs, design-check extremes, fatigue counting."""
-        s, p = self.stepper, self.params
-        axial, _, total = s.stresses()
-        self._utilisation = float(total.max()) / p.allowable_stress
-        self._low = float(axial.min()) * p.area
+        """Stresses of the state now, computed once: guard inputs, design-check extremes,
+        fatigue counting, and the maxima published."""
+        s = self.stepper
+        self._stresses = s.stresses()
+        self._utilisation, self._low = s.utilisation(self._stresses)
         base, top, moment = s.flex_joints()
         w = self._extremes
         w["utilisation"] = max(w["utilisation"], self._utilisation)
@@ -208,7 +212,7 @@ class Simulator(Node):
         w["moment"] = max(w["moment"], abs(moment))
         self.peak_utilisation = max(self.peak_utilisation, self._utilisation)
         self.min_tension_run = min(self.min_tension_run, self._low)
-        self.fatigue.feed(total)
+        self.fatigue.feed(self._stresses[2])
 
     def _sample_damage(self) -> None:
         """Damage rate over the sliding window, from the closed rainflow cycles."""
@@ -257,7 +261,7 @@ class Simulator(Node):
         tip.vector.x = s.tip.transverse
         tip.vector.z = s.tip.axial
         self.pub_tip.publish(tip)
-        axial, bending, total = s.stress_maxima()
+        axial, bending, total = s.stress_maxima(self._stresses)
         self.pub_total.publish(Float64(data=total))
         self.pub_bending.publish(Float64(data=bending))
         self.pub_axial.publish(Float64(data=axial))
@@ -288,9 +292,7 @@ class Simulator(Node):
         st = DiagnosticStatus(name=f"{self.get_fully_qualified_name()}: tether simulation",
                               hardware_id=self.get_parameter("preset").value)
         s, p = self.stepper, self.params
-        w = self._extremes
-        self._extremes = {"utilisation": 0.0, "min_tension": math.inf, "base": 0.0, "top": 0.0,
-                          "moment": 0.0}
+        w, self._extremes = self._extremes, self._no_extremes()
         utilisation = w["utilisation"]
         over_yield = utilisation * p.allowable_stress > p.yield_stress
         if s.status != "running":
