@@ -11,9 +11,10 @@
     youngs_modulus: 7.3e10        # Pa
     # K and M_p are not given for the lab beam. Both are scaled from the full-size tether so the
     # model keeps its dimensionless base fixity K L / EI = 0.659 (Table 5 values) and tip-mass
-    # ratio M_p / (m L) = 0.107 (20 t on 187 t of tether): EI = 652 N m^2, m L = 0.445 kg.
+    # ratio M_p / (m L) = 0.268 (50 t on 187 t of tether): EI = 652 N m^2, m L = 0.445 kg.
+    # No single K reproduces the paper's zero-tension results (docs/studies/lab_base_spring).
     base_spring_stiffness: 338.4  # N m/rad
-    tip_mass: 0.048               # kg
+    tip_mass: 0.119               # kg
     rotary_inertia: true
     tension_direction: vertical
     structural_damping_ratio: 0.0 # the paper: "structural damping is not used"
@@ -38,7 +39,7 @@
     # slew limit of the applied tension: 100 N/s moves the tension from 0 to 100B (520 N) in
     # about 5 s, the pace of a hand-operated lab tensioner
     tension_rate_limit: 100.0     # N/s
-    nodes: 14                     # the paper's node count
+    nodes: 120                    # converged: f1..f3 within 0.1 % for every boundary (docs/studies/convergence.md); the paper used 14
     time_step: 0.002              # s
     rho_infinity: 0.9
     initial_state: static

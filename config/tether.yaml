@@ -11,10 +11,13 @@
     density: 7850.0               # kg/m^3, steel: gives 718 kg/m = Table 5's 0.718 t/m
     youngs_modulus: 2.1e11        # Pa, steel: gives EA = 1.92e7 kN and EI = 2.26e6 kN m^2 (Table 5)
     base_spring_stiffness: 5729577.951308232   # N m/rad = 100 kN m/deg (Table 5)
-    # Tip mass: not given by the paper. The platform's mass is carried by its buoyancy and acts
-    # through the net tension; what moves with the tether top is the tendon top connector
-    # (TTC) and flex element, typically 10-30 t on deepwater TLPs: 20 t.
-    tip_mass: 20000.0             # kg
+    # Tip mass: not given by the paper, but implied by its axial frequency. It names 3.95 Hz
+    # the fundamental axial frequency (sec. 4.1, Fig. 8) and finds "a consistent peak at about
+    # 4 Hz" under tension (Figs 12-13): with this section, N = 100 and 1562.5 t, 3.95 Hz needs
+    # M_p = 50.1 t (4.0 Hz: 46.9 t). Its other axial figure, 1578 cycles in 2000 s (0.79 Hz),
+    # would need 2940 t and contradicts both; see docs/studies/ledger.md. 50 t is also a
+    # plausible top connector with its flex element and tendon top piece on a deepwater TLP.
+    tip_mass: 50000.0             # kg: first axial mode 3.951 Hz at 1562.5 t
     rotary_inertia: true
     tension_direction: vertical
     structural_damping_ratio: 0.0 # the paper: "structural damping is not used"
@@ -50,7 +53,8 @@
     # storm. The API RP 2T and DNV-OS-C105 text was not available: see analysis/design.py
     allowable_stress_fraction: 0.8
     utilisation_trip: 1.0
-    nodes: 14                     # the paper's node count
-    time_step: 0.02               # s: 10 steps per period of the first axial mode (~5 Hz)
+    nodes: 120                    # converged: f1..f3 within 0.1 % for every boundary (docs/studies/convergence.md); the paper used 14
+    time_step: 0.02               # s: 12.7 steps per period of the first axial mode (3.95 Hz); a
+                                  # tension law that excites it gets a shorter step (model/timestep.py)
     rho_infinity: 0.9
     initial_state: static

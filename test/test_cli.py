@@ -22,7 +22,7 @@ def test_modes_json():
     out = json.loads(run("modes", "--config", str(CONFIG), "--json").stdout)
     assert set(out) >= {"static_tip_axial_displacement_m", "transverse_frequencies_hz",
                         "axial_frequencies_hz", "nodes", "parameters"}
-    assert out["nodes"] == 14
+    assert out["nodes"] == 120
     t, a = out["transverse_frequencies_hz"], out["axial_frequencies_hz"]
     assert t == sorted(t) and a == sorted(a) and len(t) >= 3
     p = out["parameters"]

@@ -44,7 +44,7 @@ def test_strain_beyond_the_limit_stops_before_anything_unphysical():
     p = load_preset("tether")
     s = Stepper(p)
     qd = s.qd.copy()
-    qd[-2] = 200.0  # the top flung upwards
+    qd[-2] = 20.0  # the top flung upwards (N = 120: a 2.2 m top segment)
     s.set_state(s.q, qd)
     with pytest.raises(SimulationError, match="fibre strain") as err:
         s.advance(p.tension, steps=500)

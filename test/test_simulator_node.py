@@ -138,7 +138,7 @@ def test_refused_parameter_change_keeps_the_old_value():
         ex.add_node(sim)
         results = sim.set_parameters([Parameter("nodes", value=30)])
         assert not results[0].successful and "read-only" in results[0].reason.lower()
-        assert sim.get_parameter("nodes").value == 14 and sim.stepper.params.nodes == 14
+        assert sim.get_parameter("nodes").value == 120 and sim.stepper.params.nodes == 120
         results = sim.set_parameters([Parameter("significant_wave_height", value=-2.0)])
         assert not results[0].successful
         assert sim.stepper.params.significant_wave_height == 15.0
@@ -183,7 +183,7 @@ def test_two_namespaces_do_not_hear_each_other():
 
 def test_divergence_is_reported_publishing_stops_and_reset_recovers():
     # commands can no longer drive the run out of its physics, so the runaway is injected: the
-    # top node flung upwards at 200 m/s strains the tendon far beyond yield within a step or two
+    # top node flung upwards at 20 m/s strains the tendon far beyond yield within a step or two
     with ros_context() as (ctx, ex):
         sim = make_sim(ctx, real_time_factor=10.0, diagnostics_rate=20.0)
         probe = Probe(ctx, TOPICS)
@@ -191,7 +191,7 @@ def test_divergence_is_reported_publishing_stops_and_reset_recovers():
             ex.add_node(n)
         assert spin_until(ex, lambda: len(probe.msgs["stress/total"]) > 5, 20)
         qd = sim.stepper.qd.copy()
-        qd[-2] = 200.0
+        qd[-2] = 20.0
         sim.stepper.set_state(sim.stepper.q, qd, time=sim.stepper.time)
         assert spin_until(ex, lambda: sim.stepper.status == "failed", 60)
         assert "strain" in sim.stepper.message

@@ -155,6 +155,7 @@ def cmd_simulate(args: argparse.Namespace) -> int:
     from .analysis.design import design_checks, fatigue_counter, format_checks
     from .control import make_law
     from .control.laws import LAW_PARAMETERS
+    from .model.timestep import resolve_time_step
 
     params = load_params(args)
     output_file(args.out, args.overwrite)
@@ -163,6 +164,10 @@ def cmd_simulate(args: argparse.Namespace) -> int:
         law = make_law(args.mode, t0=params.tension, t_min=params.tension_min,
                        t_max=params.tension_max,
                        **{lp.argument: getattr(args, lp.name) for lp in LAW_PARAMETERS})
+    params, step_note = resolve_time_step(params, law.content_hz if law else 0.0,
+                                          explicit="time_step" in _model_changes(args))
+    if step_note:
+        print(f"note: {step_note}", file=sys.stderr)
     writer = RecordsWriter(args.out, args.every)  # the CSV is written while the run goes on
     try:
         records, stepper, fatigue = simulate(params, args.duration, law=law,
@@ -175,6 +180,8 @@ def cmd_simulate(args: argparse.Namespace) -> int:
     finally:
         writer.close()
     extra: dict[str, Any] = {"tension_law": args.mode}
+    if step_note:
+        extra["time_step_note"] = step_note
     if len(records) > 8:
         x = Beam.from_parameters(params).x
         extra["design_checks"] = design_checks(
@@ -220,16 +227,27 @@ def _add_parallel_options(p: argparse.ArgumentParser) -> None:
 
 
 def cmd_study(args: argparse.Namespace) -> int:
-    from .studies import STUDIES, run_study
+    from .studies import run_all, run_study
 
-    names = list(STUDIES) if args.name == "all" else [args.name]
-    for name in names:
-        res = run_study(name, seeds=args.seeds, out=args.out, duration=args.duration,
-                        workers=args.workers, dask_address=args.dask,
-                        progress=sys.stderr.isatty())
+    if args.name == "all":
+        outputs, rows = run_all(seeds=args.seeds, out=args.out, duration=args.duration,
+                                workers=args.workers, dask_address=args.dask,
+                                progress=sys.stderr.isatty())
+    else:
+        outputs = {args.name: run_study(args.name, seeds=args.seeds, out=args.out,
+                                        duration=args.duration, workers=args.workers,
+                                        dask_address=args.dask, progress=sys.stderr.isatty())}
+        rows = None
+    for name, res in outputs.items():
         print(f"{name}: {res['folder']}/summary.md")
         for text, ok, evidence in res["trends"]:
             print(f"  [{'yes' if ok else 'no '}] {text}: {evidence}")
+    if rows is not None:
+        from .ledger import counts
+
+        c = counts(rows)
+        print(f"ledger: {Path(args.out) / 'ledger.md'}: {len(rows)} claims, "
+              + ", ".join(f"{n} {v}" for v, n in c.items()))
     return 0
 
 

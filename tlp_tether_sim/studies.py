@@ -53,6 +53,8 @@ class Study:
     columns: list[tuple[str, str, float]]  # (metric, heading, scale)
     trends: list[tuple[str, Callable[[dict], tuple[bool, str]]]]
     note: str = ""
+    #: extra lines of ``summary.md``, from the whole output of :func:`run_study`
+    report: Callable[[dict[str, Any]], list[str]] | None = None
 
 
 def _mean(agg: dict, labels: list[str], metric: str) -> np.ndarray:
@@ -161,9 +163,10 @@ def _tether_tension() -> Study:
          ("at zero tension the axial displacement is negative (geometric), under tension "
           "positive (elongation)", lambda a: _sign_change(a, labels))],
         note="The tether is buoyant (net buoyancy ~857 N/m), so even at zero end tension it is "
-             "in tension along its length; PSD-peak trend read from 1562.5 t up. The dominant "
-             "transverse PSD peak is the wave-forced one; the natural frequencies are listed "
-             "from the linear modes.")
+             "in tension along its length. The PSD-peak trend is read here from 1562.5 t up; "
+             "the ledger also checks it over the paper's own pair (0 and 1562.5 t, Figs 12-15). "
+             "The dominant transverse PSD peak is the wave-forced one; the natural frequencies "
+             "are listed from the linear modes.")
 
 
 def _sign_change(agg, labels) -> tuple[bool, str]:
@@ -194,7 +197,27 @@ def _feedback() -> Study:
          ("...at the price of a larger axial displacement",
           lambda a: _increasing(a, labels, "max_abs_axial_displacement"))],
         note="Feedback: +5 % of T0 per second while |v(L)| grows, back by 5 % otherwise, "
-             "within [T0, 1.5 T0] (the paper does not give its exact rule).")
+             "within [T0, 1.5 T0] (the paper does not give its exact rule).",
+        report=_switching_report)
+
+
+def _switching_report(out: dict[str, Any]) -> list[str]:
+    """Why the feedback case's step refinement does not converge like the others'."""
+    refined = out.get("refinement")
+    if refined is None:
+        return []
+    runs = refined["feedback"]
+    finest = REFINEMENT_DIVISORS[-1]
+    moves = [abs(runs[k]["max_total_stress"] / runs[finest]["max_total_stress"] - 1)
+             for k in REFINEMENT_DIVISORS[:-1]]
+    spread = out["aggregate"]["feedback"]["max_total_stress"]
+    return ["## The switching law and the step", "",
+            "The feedback law switches on the sign of v v_dot once a second, so a change of the "
+            "step moves its switching times, and with them the maxima, as a change of the seed "
+            f"does: between steps the max stress moves by up to {100 * max(moves):.1f} % "
+            f"(step refinement below), against a spread over seeds of "
+            f"{100 * spread['std'] / spread['mean']:.1f} % (one standard deviation). The "
+            "constant-tension case, which does not switch, is converged in the step.", ""]
 
 
 def _harmonic() -> Study:
@@ -204,6 +227,7 @@ def _harmonic() -> Study:
                                                  "omega": float(w)})
              for w in (6, 9, 12, 15)]
     labels = [c.label for c in cases]
+    cases.insert(0, Case("constant", 0, {"tension": t0}))  # the reference: no excitation
     return Study(
         "harmonic",
         "Harmonic tension T0 - S cos(wt), w = 6..15 rad/s, Hs = 15 m (sec. 4.1.3, Figs 18-19)",
@@ -216,7 +240,56 @@ def _harmonic() -> Study:
           lambda a: _axial_more_than_transverse(a, labels)),
          ("increasing w decreases the heave (axial) amplitude",
           lambda a: _decreasing(a, labels, "rms_axial_displacement"))],
-        note=f"T0 = 1562.5 t, S = 0.2 T0 = {s:.4g} N (the paper gives neither for this study).")
+        note=f"T0 = 1562.5 t, S = 0.2 T0 = {s:.4g} N (the paper gives neither for this study). "
+             "Case `constant` is the same sea at T0 without excitation (the reference of the "
+             "paper's conclusion that the surge amplitude is not affected).",
+        report=_parametric_resonance)
+
+
+def parametric_resonance(omega: float, transverse_hz: np.ndarray) -> tuple[int, float, float]:
+    """The transverse mode in principal parametric resonance with a tension at ``omega``.
+
+    Principal parametric resonance: the excitation at omega drives a mode of natural
+    frequency omega_n when omega is near 2 omega_n.
+
+    Returns
+    -------
+    n : int
+        Mode number (1-based) whose frequency is nearest omega / 2.
+    f_n : float
+        Its natural frequency [Hz].
+    detuning : float
+        (omega / 2 - omega_n) / omega_n [-].
+    """
+    half = omega / 2.0 / (2.0 * math.pi)
+    k = int(np.nanargmin(np.abs(transverse_hz - half)))
+    f_n = float(transverse_hz[k])
+    return k + 1, f_n, (half - f_n) / f_n
+
+
+def _parametric_resonance(out: dict[str, Any]) -> list[str]:
+    study, agg, modes = out["study"], out["aggregate"], out["modes"]
+    lines = ["## Principal parametric resonance", "",
+             "The tension at omega drives a transverse mode n parametrically when omega is near "
+             "2 omega_n. The natural frequencies are the linear modes about the static state at "
+             f"T0 with N = {out['nodes']} (mesh-converged: `../convergence.md`). Which ones "
+             "respond is shown by the bending stress and max |v(L)| against the `constant` case.",
+             "",
+             "| case | omega / 2 [Hz] | nearest mode n | f_n [Hz] | detuning | "
+             "max bending stress [MPa] | max \\|v(L)\\| [m] |", "| --- |" + " --- |" * 6]
+    base = agg["constant"]
+    for c in study.cases:
+        if not c.law:
+            continue
+        n, f_n, d = parametric_resonance(c.law["omega"], modes[c.label]["transverse_hz"])
+        a = agg[c.label]
+        lines.append(f"| {c.label} | {c.law['omega'] / (4 * math.pi):.4f} | {n} | {f_n:.4f} | "
+                     f"{100 * d:+.2f} % | {a['max_bending_stress']['mean'] / MPA:.3g} | "
+                     f"{a['max_abs_transverse_displacement']['mean']:.3g} |")
+    lines += ["", "Constant T0: max bending stress "
+              f"{base['max_bending_stress']['mean'] / MPA:.3g} MPa, max |v(L)| "
+              f"{base['max_abs_transverse_displacement']['mean']:.3g} m.", ""]
+    return lines
 
 
 def _axial_more_than_transverse(agg, labels) -> tuple[bool, str]:
@@ -228,16 +301,123 @@ def _axial_more_than_transverse(agg, labels) -> tuple[bool, str]:
     return bool(a > t), f"spread over w: axial RMS {100 * a:.1f} %, transverse RMS {100 * t:.1f} %"
 
 
+#: base-spring stiffnesses of the lab-beam K study [N m/rad] (the preset: 338.4)
+LAB_K_VALUES = (3.384, 6.0, 10.0, 18.0, 33.84, 100.0, 338.4, 3384.0, math.inf)
+
+
+def _lab_base_spring() -> Study:
+    table3_0b = {"max_total_stress": 13.35, "max_abs_axial_displacement": 0.0510,
+                 "max_abs_transverse_displacement": 0.3598}
+    cases = [Case(f"K={k:g}", k, {"tension": 0.0, "base_spring_stiffness": k},
+                  paper=table3_0b) for k in LAB_K_VALUES]
+    return Study(
+        "lab_base_spring",
+        "Lab beam at zero tension, base spring K = 3.4..inf N m/rad (not in the paper: which K "
+        "gives which of Table 3's 0B results)", "lab_beam", 60.0, "K [N m/rad]", cases,
+        [MAX_STRESS, MAX_U, MAX_V], [],
+        note="The paper does not give K for the lab beam; the preset takes K = 338.4 N m/rad "
+             "(scaled from the tether). K = 0 (pinned) has no static equilibrium at zero tension "
+             "(the dry top is compressed) and is left out. Paper values (Table 3, 0B) in "
+             "brackets.", report=_k_report)
+
+
+def _interpolate_k(ks: np.ndarray, y: np.ndarray, target: float) -> float | None:
+    """The K (log-interpolated) at which the monotone-in-pieces curve y(K) meets target."""
+    for (k0, k1), (y0, y1) in zip(zip(ks[:-1], ks[1:]), zip(y[:-1], y[1:])):
+        if (y0 - target) * (y1 - target) <= 0 and np.isfinite(k1) and y0 != y1:
+            w = (target - y0) / (y1 - y0)
+            return float(np.exp(np.log(k0) + w * (np.log(k1) - np.log(k0))))
+    return None
+
+
+def k_matches(out: dict[str, Any]) -> dict[str, float | None]:
+    """For each 0B result of Table 3, the K that reproduces it (None when no K does)."""
+    study, agg = out["study"], out["aggregate"]
+    ks = np.array([c.x for c in study.cases])
+    return {metric: _interpolate_k(ks, _mean(agg, [c.label for c in study.cases], metric),
+                                   study.cases[0].paper[metric])
+            for metric, _, _ in study.columns}
+
+
+def _k_report(out: dict[str, Any]) -> list[str]:
+    lines = ["## Which K reproduces which result", "", "| result | paper (0B) | K that gives it |",
+             "| --- | --- | --- |"]
+    paper = out["study"].cases[0].paper
+    for (metric, heading, scale), k in zip(out["study"].columns, k_matches(out).values()):
+        lines.append(f"| {heading} | {paper[metric]:.4g} | "
+                     + (f"{k:.3g} N m/rad" if k is not None else "none in the range") + " |")
+    return lines + [""]
+
+
 STUDIES: dict[str, Callable[[], Study]] = {
     "lab_tension": _lab_tension, "tether_hs": _tether_hs, "tether_tension": _tether_tension,
-    "feedback": _feedback, "harmonic": _harmonic,
+    "feedback": _feedback, "harmonic": _harmonic, "lab_base_spring": _lab_base_spring,
 }
+
+
+#: Runs of the step-refinement table: seed 1, at most this long [s].
+REFINEMENT_DURATION = 400.0
+#: The steps of the refinement table, as divisors of the study's step.
+REFINEMENT_DIVISORS = (1, 2, 4)
+REFINED = (MAX_STRESS, MAX_U, MAX_V)
+
+
+def case_parameters(study: Study, case: Case) -> TetherParameters:
+    """The parameters of one case, with the step :func:`resolve_time_step` gives its law."""
+    from .control import make_law
+    from .model.timestep import resolve_time_step
+
+    p = load_preset(study.preset, **case.changes)
+    drive = 0.0
+    if case.law:
+        spec = dict(case.law)
+        drive = make_law(spec.pop("mode"), t0=p.tension, **spec).content_hz
+    return resolve_time_step(p, drive, explicit="time_step" in case.changes)[0]
+
+
+def case_modes(p: TetherParameters, count: int = 40) -> dict[str, np.ndarray]:
+    """Linear modes about the static state of ``p`` [Hz]: the lowest ``count`` transverse and
+    the lowest 3 axial."""
+    m = natural_frequencies(Beam.from_parameters(p), p.tension)
+    return {"transverse_hz": m.transverse_hz[:count].copy(), "axial_hz": m.axial_hz[:3].copy()}
+
+
+def step_refinement(study: Study, duration: float, *, workers: int | None = None,
+                    dask_address: str | None = None) -> dict[str, dict[int, dict[str, float]]]:
+    """Each case at seed 1 with its step divided by :data:`REFINEMENT_DIVISORS`.
+
+    Returns
+    -------
+    dict
+        case label -> divisor -> metric -> value (SI), plus ``"time_step"`` [s].
+    """
+    tasks = []
+    for c in study.cases:
+        dt = case_parameters(study, c).time_step
+        tasks += [make_task(preset=study.preset, duration=duration, seed=1, law=c.law,
+                            changes={**c.changes, "time_step": dt / k}, label=f"{c.label}/{k}")
+                  for k in REFINEMENT_DIVISORS]
+    results = {r["label"]: r for r in run_tasks(tasks, workers=workers, dask_address=dask_address,
+                                                desc=f"{study.name} steps")}
+    return {c.label: {k: results[f"{c.label}/{k}"] for k in REFINEMENT_DIVISORS}
+            for c in study.cases}
 
 
 def run_study(name: str, *, seeds: int = 3, out: str | Path = "out", duration: float | None = None,
               workers: int | None = None, dask_address: str | None = None,
-              progress: bool = False) -> dict[str, Any]:
-    """Run study ``name`` and write its CSVs, figures and markdown into ``out/name``."""
+              progress: bool = False, refinement: bool = True) -> dict[str, Any]:
+    """Run study ``name`` and write its CSVs, figures and markdown into ``out/name``.
+
+    ``refinement`` adds the step-refinement table (each case at seed 1 with the step halved
+    and quartered, over at most :data:`REFINEMENT_DURATION`).
+
+    Returns
+    -------
+    dict
+        ``folder``, ``study``, ``aggregate`` (label -> metric -> mean/std/min/max),
+        ``trends``, ``results`` (one per run), ``modes`` (label -> linear modes [Hz]),
+        ``refinement`` (see :func:`step_refinement`, or None), ``nodes``, ``duration``.
+    """
     if name not in STUDIES:
         raise ValueError(f"unknown study {name!r}; known: {', '.join(STUDIES)}")
     study = STUDIES[name]()
@@ -249,10 +429,15 @@ def run_study(name: str, *, seeds: int = 3, out: str | Path = "out", duration: f
                         desc=name)
     labels = [c.label for c in study.cases]
     agg = aggregate(results, labels)
+    modes = {}
     for c in study.cases:  # deterministic: the linear modes about each case's static state
-        p = load_preset(study.preset, **c.changes)
-        f1 = float(natural_frequencies(Beam.from_parameters(p), p.tension).transverse_hz[0])
+        modes[c.label] = case_modes(case_parameters(study, c))
+        f1 = float(modes[c.label]["transverse_hz"][0])
         agg[c.label]["first_transverse_mode"] = {"mean": f1, "std": 0.0, "min": f1, "max": f1}
+    refined = None
+    if refinement:
+        refined = step_refinement(study, min(dur, REFINEMENT_DURATION), workers=workers,
+                                  dask_address=dask_address)
     folder = Path(out) / name
     folder.mkdir(parents=True, exist_ok=True)
     base = load_preset(study.preset)
@@ -260,10 +445,96 @@ def run_study(name: str, *, seeds: int = 3, out: str | Path = "out", duration: f
              "cases": {c.label: {"changes": c.changes, "law": c.law} for c in study.cases}}
     write_results_csv(folder / "results.csv", results, base, **about)
     write_summary_csv(folder / "summary.csv", study, agg, base, **about)
+    output = {"folder": folder, "study": study, "aggregate": agg, "results": results,
+              "modes": modes, "refinement": refined, "nodes": base.nodes, "duration": dur}
     figures = plot_study(folder, study, agg, results)
+    figures.append(plot_spectra(folder, study, results, modes))
     trends = [(text, *check(agg)) for text, check in study.trends]
-    (folder / "summary.md").write_text(summary_markdown(study, agg, trends, seeds, dur, figures))
-    return {"folder": folder, "aggregate": agg, "trends": trends, "results": results}
+    output["trends"] = trends
+    extra = study.report(output) if study.report else []
+    if refined is not None:
+        extra += refinement_markdown(study, refined, min(dur, REFINEMENT_DURATION))
+    (folder / "summary.md").write_text(summary_markdown(study, agg, trends, seeds, dur, figures,
+                                                        extra, base.nodes))
+    return output
+
+
+def run_all(*, seeds: int = 3, out: str | Path = "out", duration: float | None = None,
+            workers: int | None = None, dask_address: str | None = None,
+            progress: bool = False, refinement: bool = True) -> tuple[dict[str, Any], list]:
+    """Every study, then the mesh-convergence table, the ledger of the paper's claims and the
+    index ``README.md`` in ``out``.
+
+    Returns
+    -------
+    outputs : dict
+        Study name -> the output of :func:`run_study`.
+    rows : list of tlp_tether_sim.ledger.Row
+        The ledger.
+    """
+    from .convergence import write_convergence
+    from .ledger import build_ledger, write_ledger
+
+    outputs = {name: run_study(name, seeds=seeds, out=out, duration=duration, workers=workers,
+                               dask_address=dask_address, progress=progress,
+                               refinement=refinement) for name in STUDIES}
+    write_convergence(out)
+    rows = build_ledger(outputs)
+    write_ledger(out, rows, seeds=seeds)
+    (Path(out) / "README.md").write_text(index_markdown(outputs, rows, seeds))
+    return outputs, rows
+
+
+def index_markdown(outputs: dict[str, Any], rows: list, seeds: int) -> str:
+    """The index of ``study all``: the ledger's counts first, then each study."""
+    from . import __version__
+    from .ledger import NOT_REPRODUCED, NOT_REPRODUCIBLE, REPRODUCED, counts
+
+    c = counts(rows)
+    durations = sorted({f"{o['study'].preset} {o['duration']:g} s" for o in outputs.values()})
+    lines = ["# The paper's studies: a reference run", "",
+             f"Made with `python -m tlp_tether_sim study all --seeds {seeds} --out docs/studies` "
+             f"(tlp_tether_sim {__version__}; seeds 1-{seeds}; runs: {', '.join(durations)}; "
+             f"N = {next(iter(outputs.values()))['nodes']} nodes, converged: "
+             "[`convergence.md`](convergence.md)). Run it again to reproduce every file here.", "",
+             f"**The paper's claims ([`ledger.md`](ledger.md)): {len(rows)} in all, "
+             f"{c[REPRODUCED]} reproduced, {c[NOT_REPRODUCED]} not reproduced, "
+             f"{c[NOT_REPRODUCIBLE]} not reproducible** (the paper's value contradicts its own "
+             "data or a bound of the physics). The counts are over the whole ledger.", "",
+             "Each study folder holds `summary.md` (ours beside the paper's values, the trends "
+             "it checks, the step-refinement table), `summary.csv`, `results.csv`, "
+             "`metrics.png`, `tip_histories.png` and `spectra.png` (PSDs with the natural "
+             "frequencies marked).", "",
+             "| study | what | its trend checks (also rows of the ledger) |",
+             "| --- | --- | --- |"]
+    for name, o in outputs.items():
+        trends = o["trends"]
+        shown = sum(ok for _, ok, _ in trends)
+        lines.append(f"| [`{name}`]({name}/summary.md) | {o['study'].title} | "
+                     + (f"{shown} of {len(trends)} of its trends" if trends else "evidence "
+                        "for the ledger") + " |")
+    return "\n".join(lines + [""])
+
+
+def refinement_markdown(study: Study, refined: dict, duration: float) -> list[str]:
+    """The step-refinement table: each case's maxima at dt, dt/2, dt/4, relative to dt/4."""
+    finest = REFINEMENT_DIVISORS[-1]
+    lines = ["## Step refinement", "",
+             f"Seed 1, {duration:g} s per run; each maximum at the study's step dt relative to "
+             f"dt/{finest} (a negative value: the step under-predicts).", "",
+             "| case | dt [s] | " + " | ".join(
+                 f"{h.replace('|', chr(92) + '|')} at {'dt' if k == 1 else f'dt/{k}'}"
+                 for _, h, _ in REFINED for k in REFINEMENT_DIVISORS[:-1]) + " |",
+             "| --- | --- |" + " --- |" * (len(REFINED) * (len(REFINEMENT_DIVISORS) - 1))]
+    for c in study.cases:
+        runs = refined[c.label]
+        cells = []
+        for metric, _, _ in REFINED:
+            ref = runs[finest][metric]
+            cells += [f"{100 * (runs[k][metric] / ref - 1):+.2f} %"
+                      for k in REFINEMENT_DIVISORS[:-1]]
+        lines.append(f"| {c.label} | {runs[1]['time_step']:.4g} | " + " | ".join(cells) + " |")
+    return lines + [""]
 
 
 def write_results_csv(path: Path, results: list[dict[str, Any]], params: TetherParameters,
@@ -340,13 +611,50 @@ def plot_study(folder: Path, study: Study, agg: dict, results: list[dict[str, An
     return paths
 
 
+def plot_spectra(folder: Path, study: Study, results: list[dict[str, Any]],
+                 modes: dict[str, dict[str, np.ndarray]]) -> Path:
+    """PSDs of u(L) and v(L) of the first seed of each case (Welch), natural frequencies
+    marked: the paper's Figs 8-9 and 12-15 for every case of the study."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    firsts = [r for r in results if "psd" in r]
+    fig, axes = plt.subplots(len(firsts), 2, figsize=(11, 2.3 * len(firsts)), squeeze=False)
+    for row, r in zip(axes, firsts):
+        f, spec = r["psd"]["frequency"], r["psd"]
+        md = modes[r["label"]]
+        for ax, key, marks, color in ((row[0], "axial", md["axial_hz"][:2], "C0"),
+                                      (row[1], "transverse", md["transverse_hz"][:3], "C1")):
+            ax.semilogy(f[1:], spec[key][1:], lw=0.7, color=color)
+            for k, fn in enumerate(marks):
+                if np.isfinite(fn) and fn < f[-1]:
+                    ax.axvline(fn, color="k", ls=":", lw=0.8,
+                               label="natural frequencies" if k == 0 else None)
+            ax.set_xscale("log")
+            ax.set_xlim(f[1], f[-1])
+        row[0].set_ylabel(f"{r['label']}\nPSD [m²/Hz]", fontsize=8)
+        row[1].legend(fontsize=7, loc="lower left")
+        row[0].set_title(f"Welch, resolution {f[1]:.3g} Hz", fontsize=7, loc="right")
+    axes[-1][0].set_xlabel("frequency [Hz]  (a) axial u(L)")
+    axes[-1][1].set_xlabel("frequency [Hz]  (b) transverse v(L)")
+    fig.suptitle(f"{study.title}: spectra of seed 1", fontsize=9)
+    fig.tight_layout()
+    path = folder / "spectra.png"
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+    return path
+
+
 def summary_markdown(study: Study, agg: dict, trends, seeds: int, duration: float,
-                     figures: list[Path]) -> str:
+                     figures: list[Path], extra: list[str] | None = None,
+                     nodes: int | None = None) -> str:
     """The study's report: table of ours (mean +- std) beside the paper's, and the trends."""
     lines = [f"# {study.title}", "",
-             f"Preset `{study.preset}`, {duration:g} s per run, {seeds} seed(s) per case "
-             "(mean +- standard deviation over seeds; paper values in brackets where it "
-             "gives them).", ""]
+             f"Preset `{study.preset}`, N = {nodes} nodes, {duration:g} s per run, {seeds} "
+             "seed(s) per case (mean +- standard deviation over seeds; paper values in "
+             "brackets where it gives them).", ""]
     if study.note:
         lines += [study.note, ""]
     p = load_preset(study.preset)
@@ -373,12 +681,12 @@ def summary_markdown(study: Study, agg: dict, trends, seeds: int, duration: floa
               f"{p.allowable_stress_fraction:g} x yield = {p.allowable_stress / 1e6:.4g} MPa "
               f"(yield {p.yield_stress / 1e6:.4g} MPa; {UTILISATION_BASIS}). "
               + (f"Cases above 1: {', '.join(failing)}." if failing else "No case is above 1.")]
-    lines += ["", "## The paper's trends", "", "| trend | ours | evidence |",
-              "| --- | --- | --- |"]
-    for text, ok, evidence in trends:
-        lines.append(f"| {text} | {'yes' if ok else 'no'} | {evidence} |")
-    lines += ["",
-              "The paper's own numbers are not self-consistent (its stresses and displacements do "
-              "not match its stated tensions); ours come from the physics, so compare trends, not "
-              "digits.", "", "Figures: " + ", ".join(f"`{p.name}`" for p in figures), ""]
+    if trends:
+        lines += ["", "## The paper's trends", "", "| trend | ours | evidence |",
+                  "| --- | --- | --- |"]
+        for text, ok, evidence in trends:
+            lines.append(f"| {text} | {'yes' if ok else 'no'} | {evidence} |")
+    lines += ["", "Every claim of the paper, with ours and a verdict: `../ledger.md`.", ""]
+    lines += list(extra or [])
+    lines += ["Figures: " + ", ".join(f"`{p.name}`" for p in figures), ""]
     return "\n".join(lines)

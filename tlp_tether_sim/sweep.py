@@ -15,10 +15,13 @@ from typing import Any, Iterable, Sequence
 
 import numpy as np
 
-from .analysis.spectra import dominant_frequencies
+from .analysis.spectra import dominant_frequencies, psd, variance_share_above
+from .analysis.statistics import growth_ratio, mean_upcrossings
 from .control import make_law, run_law
 from .analysis.design import fatigue_counter
 from .model import SimulationError, Stepper, load_parameter_file, load_preset
+from .model.timestep import resolve_time_step
+from .model.waves import sea_peak_frequency
 
 #: Metrics of one run, with their units.
 METRICS = {
@@ -30,7 +33,13 @@ METRICS = {
     "min_tension": "N", "max_tension": "N",
     "max_utilisation": "-", "min_effective_tension": "N", "max_effective_tension": "N",
     "max_abs_base_rotation": "rad", "max_abs_top_rotation": "rad",
+    "axial_cycles": "-", "transverse_cycles": "-", "transverse_growth": "-",
+    "axial_high_frequency_share": "-",
 }
+
+#: ``axial_high_frequency_share`` is the share of the variance of u(L) above this multiple of
+#: the sea's spectral peak frequency, well above the wave band [-].
+HIGH_FREQUENCY_MULTIPLE = 10.0
 
 
 def make_task(*, preset: str, duration: float, seed: int, changes: dict[str, Any] | None = None,
@@ -53,8 +62,6 @@ def run_task(task: dict[str, Any]) -> dict[str, Any]:
         p = load_parameter_file(task["config"], changes)
     else:
         p = load_preset(task["preset"], **changes)
-    stepper = Stepper(p)
-    counter = fatigue_counter(p) if task.get("fatigue") else None
     law_spec = task["law"]
     out: dict[str, Any] = {"label": task["label"], "seed": task["seed"], "status": "ok"}
     law = None
@@ -62,6 +69,11 @@ def run_task(task: dict[str, Any]) -> dict[str, Any]:
         spec = dict(law_spec)
         law = make_law(spec.pop("mode"), t0=spec.pop("t0", p.tension), t_min=p.tension_min,
                        t_max=p.tension_max, **spec)
+    p, _ = resolve_time_step(p, law.content_hz if law else 0.0,
+                             explicit="time_step" in task["changes"])
+    out["time_step"] = p.time_step
+    stepper = Stepper(p)
+    counter = fatigue_counter(p) if task.get("fatigue") else None
     try:
         rec = run_law(stepper, law, task["duration"], control_period=task["control_period"],
                       fatigue=counter)
@@ -86,12 +98,18 @@ def run_task(task: dict[str, Any]) -> dict[str, Any]:
         "max_effective_tension": float(rec.max_effective_tension.max()),
         "max_abs_base_rotation": float(np.abs(rec.base_rotation).max()),
         "max_abs_top_rotation": float(np.abs(rec.top_rotation).max()),
+        "axial_cycles": mean_upcrossings(u), "transverse_cycles": mean_upcrossings(v),
+        "transverse_growth": growth_ratio(v),
+        "axial_high_frequency_share": variance_share_above(
+            t, u, HIGH_FREQUENCY_MULTIPLE * sea_peak_frequency(p)),
     })
     if counter is not None:
         damage, _ = counter.result()
         out["damage_per_section"] = [float(d) for d in damage]
         out["simulated_duration"] = float(rec.time[-1] - rec.time[0]) + p.time_step
     if task["keep_record"]:
+        f, pu = psd(t, u)
+        out["psd"] = {"frequency": f, "axial": pu, "transverse": psd(t, v)[1]}
         every = max(1, len(rec) // 20000)
         out["record"] = rec[::every]
     return out

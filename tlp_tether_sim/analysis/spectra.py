@@ -44,3 +44,10 @@ def dominant_frequencies(time: np.ndarray, values: np.ndarray, count: int = 3) -
         return [float(f[np.argmax(p)])]
     order = peaks[np.argsort(p[peaks])[::-1]]
     return [float(f[i]) for i in order[:count]]
+
+
+def variance_share_above(time: np.ndarray, values: np.ndarray, f_cut: float) -> float:
+    """Share of the variance of ``values`` at frequencies above ``f_cut`` [Hz] (Welch) [-]."""
+    f, p = psd(time, values)
+    total = float(np.trapezoid(p, f))
+    return float(np.trapezoid(p[f >= f_cut], f[f >= f_cut]) / total) if total > 0 else 0.0

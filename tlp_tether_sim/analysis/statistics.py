@@ -50,3 +50,18 @@ def format_summary(summary: dict[str, Any]) -> str:
                      f"cycles, largest range {f['max_range_pa'] / 1e6:.4g} MPa, life "
                      f"{f['life_years_at_this_sea']:.3g} years at this sea")
     return "\n".join(lines)
+
+
+def mean_upcrossings(values: np.ndarray) -> int:
+    """Cycles of a signal: how many times it crosses its mean upwards [-]."""
+    x = np.asarray(values) - np.mean(values)
+    return int(np.count_nonzero((x[:-1] < 0.0) & (x[1:] >= 0.0)))
+
+
+def growth_ratio(values: np.ndarray) -> float:
+    """max |x| over the last quarter of a record over max |x| over its first quarter [-]
+    (about 1 for a stationary response, well above 1 for one that grows)."""
+    x = np.abs(np.asarray(values))
+    q = max(1, len(x) // 4)
+    first = float(x[:q].max())
+    return float(x[-q:].max()) / first if first > 0 else float("inf")

@@ -50,7 +50,10 @@ _DEFAULT = {lp.argument: lp.default for lp in LAW_PARAMETERS}
 
 
 class TensionLaw(Protocol):
-    """Anything with ``tension(t, v, v_dot) -> float`` [N]."""
+    """Anything with ``tension(t, v, v_dot) -> float`` [N] and its highest frequency
+    ``content_hz`` [Hz] (``math.inf`` for a law that jumps)."""
+
+    content_hz: float
 
     def tension(self, t: float, v: float, v_dot: float) -> float: ...
 
@@ -60,6 +63,9 @@ class ConstantTension:
     """T(t) = T0 [N]."""
 
     t0: float
+
+    #: Highest frequency in the law [Hz] (see :mod:`tlp_tether_sim.model.timestep`).
+    content_hz = 0.0
 
     def tension(self, t: float, v: float = 0.0, v_dot: float = 0.0) -> float:
         return self.t0
@@ -82,6 +88,11 @@ class HarmonicTension:
     t0: float
     amplitude: float
     omega: float
+
+    @property
+    def content_hz(self) -> float:
+        """Highest frequency in the law [Hz]: omega / 2 pi."""
+        return self.omega / (2.0 * math.pi) if self.amplitude else 0.0
 
     def tension(self, t: float, v: float = 0.0, v_dot: float = 0.0) -> float:
         return self.t0 - self.amplitude * math.cos(self.omega * t)
@@ -121,6 +132,9 @@ class FeedbackTension:
     max_raise: float = _DEFAULT["max_raise"]
     current: float = field(default=math.nan)
     _last_update: float = field(default=-math.inf, repr=False)
+
+    #: The law jumps by ``fraction`` T0: its content reaches every frequency [Hz].
+    content_hz = math.inf
 
     def __post_init__(self) -> None:
         if not 0.0 < self.fraction < 1.0:

@@ -204,7 +204,7 @@ SPECS: tuple[Spec, ...] = (
     Spec("current_table", str, "-",
          "YAML file of the 'table' current profile: profile: [[depth_m, fraction], ...]",
          default=""),
-    Spec("wave_components", int, "-", "Number P of equal-area wave components", default=100,
+    Spec("wave_components", int, "-", "Number P of equal-area wave components", default=120,
          low=1, high=10000),
     Spec("wave_energy_fraction", float, "-",
          "Fraction of the spectrum's energy below the cut-off frequency omega_P", default=0.999,
@@ -252,7 +252,7 @@ SPECS: tuple[Spec, ...] = (
         Spec(f"{dof}_phase", float, "rad", f"Harmonic {dof}: phase", default=0.0,
              low=-2.0 * math.pi, high=2.0 * math.pi, live=True))),
     # --- numerics ----------------------------------------------------------------------------
-    Spec("nodes", int, "-", "Number N of finite-difference nodes above the anchor", default=14,
+    Spec("nodes", int, "-", "Number N of finite-difference nodes above the anchor", default=120,
          low=4, high=5000),
     Spec("time_step", float, "s", "Time step of the implicit integrator", default=0.02, **_POS),
     Spec("rho_infinity", float, "-",
@@ -342,7 +342,7 @@ class TetherParameters:
     pitch_amplitude: float = 0.0
     pitch_frequency: float = 0.0
     pitch_phase: float = 0.0
-    nodes: int = 14
+    nodes: int = 120
     time_step: float = 0.02
     rho_infinity: float = 0.9
     initial_state: str = "static"

@@ -13,10 +13,14 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 from numba import njit
 from numpy.typing import ArrayLike, NDArray
+
+if TYPE_CHECKING:
+    from .parameters import TetherParameters
 
 PM_ALPHA = 0.0081  # Phillips constant of the Pierson-Moskowitz spectrum
 
@@ -62,6 +66,14 @@ def pm_peak_frequency(significant_wave_height: float, gravity: float = 9.81) -> 
     """Angular frequency of the spectral peak, (4B/5)^(1/4) [rad/s]."""
     _, b = pm_constants(significant_wave_height, gravity)
     return (0.8 * b) ** 0.25
+
+
+def sea_peak_frequency(p: "TetherParameters") -> float:
+    """Spectral peak frequency of the sea of ``p`` [Hz]: 2 pi / Tp for JONSWAP, the PM peak
+    from Hs otherwise."""
+    if p.spectrum == "jonswap":
+        return 1.0 / p.peak_period
+    return pm_peak_frequency(p.significant_wave_height, p.gravity) / (2.0 * math.pi)
 
 
 def pm_cumulative(omega: ArrayLike, significant_wave_height: float,

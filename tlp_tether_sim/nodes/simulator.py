@@ -54,6 +54,7 @@ from std_srvs.srv import SetBool, Trigger
 from ..analysis.design import SECONDS_PER_YEAR, UNLOADING_BASIS, fatigue_counter
 from ..control.guard import TensionGuard
 from ..model import ParameterError, SimulationError, Stepper, TetherParameters
+from ..model.timestep import resolve_time_step
 from ..model.current import current_velocities
 from ..model.parameters import SPECS
 from ..model.platform import MotionLimiter, SampledMotion
@@ -91,6 +92,7 @@ class Simulator(Node):
         values = declare_specs(self, [s.name for s in SPECS], defaults,
                                writable=LIMITS if self.allow_live_limits else ())
         self.params = TetherParameters(**values)  # refuses bad values with the reason
+        resolve_time_step(self.params, explicit=True)  # a harmonic platform motion it resolves
 
         node_params = (
             ("real_time_factor", 1.0, "Sim time per wall time; 0 runs as fast as possible [-]",
@@ -594,6 +596,8 @@ class Simulator(Node):
             candidate = self.params.replace(**changes)
             if "current_speed" in changes:  # a table profile reads its file: check it now
                 current_velocities(candidate, self.stepper.beam.wet_height)
+            if any(name.endswith(("_frequency", "_amplitude")) for name in changes):
+                resolve_time_step(candidate, explicit=True)  # the step must resolve the motion
         except ParameterError as err:
             return SetParametersResult(successful=False, reason=str(err))
         if any(name in changes for name in LIMITS):
