@@ -185,3 +185,19 @@ def test_streamed_csv_keeps_every_nth_row_across_blocks_and_the_failing_block(tm
     assert len(rows) - 1 == len(rec[::7]) == writer.rows_out
     assert [float(v) for v in rows[1 + 5]] == pytest.approx(list(rec[35]), rel=1e-8)
     assert json.loads(path.with_suffix(".json").read_text())["note"] == "x"
+
+
+def test_the_compiled_csv_formatter_writes_what_percent_9g_writes():
+    import numpy as np
+
+    from tlp_tether_sim.writers import format_rows
+
+    rng = np.random.default_rng(7)
+    values = np.concatenate([
+        rng.standard_normal(50000) * 10.0 ** rng.integers(-15, 15, 50000),
+        rng.integers(-10**9, 10**9, 5000).astype(float), rng.integers(0, 4000, 4000) * 0.25,
+        [0.0, -0.0, math.nan, math.inf, -math.inf, 5e-324, 2.5e-310, 1.7e308, 1e-5, 1e-4,
+         123456789.5, 123456788.5, 999999999.5, 9.9999999995, 1e9, 1e16, 100.0]])
+    rows = values[: len(values) // 4 * 4].reshape(-1, 4)
+    expected = "".join(",".join("%.9g" % x for x in row) + "\n" for row in rows)
+    assert format_rows(rows).decode("ascii") == expected
