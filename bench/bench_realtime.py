@@ -164,8 +164,8 @@ def main() -> None:
                         help="scale MoorDyn's (shorter) durations")
     args = parser.parse_args()
     cases = [("tether", 14, 200.0, 5000.0), ("tether", 50, 40.0, 0.0),
-             ("tether", 100, 20.0, 1000.0),
-             ("lab_beam", 14, 2.0, 300.0)]
+             ("tether", 100, 20.0, 1000.0), ("tether", 120, 20.0, 0.0),  # 120: the default
+             ("lab_beam", 14, 2.0, 300.0), ("lab_beam", 120, 0.5, 0.0)]
     print(f"{'case':<15}{'ours':>8}{'MoorDyn':>10}{'MoorDyn':>10}{'speed-up':>10}{'target':>8}"
           f"   ours: max|v(L)| [m], max total stress [MPa]")
     print(f"{'':<15}{'':>8}{'calm':>10}{'waves':>10}{'vs calm':>10}")
@@ -196,7 +196,7 @@ def main() -> None:
         pass
     lab = min(args.duration, 200.0)
     print(f"(ours over {args.duration:g} s of the tether, {lab:g} s of the lab beam;"
-          " MoorDyn over 200/40/20/2 s x --baseline-scale; nan = MoorDyn stopped on NaN)")
+          " MoorDyn over 200/40/20/20/2/0.5 s x --baseline-scale; nan = MoorDyn stopped on NaN)")
     variants(args.duration)
     end_to_end(args.duration)
 
@@ -233,12 +233,15 @@ def end_to_end(duration: float) -> None:
     """``simulate`` (law, checks, fatigue at every section, CSV) against the stepper alone."""
     from tlp_tether_sim.analysis.design import design_checks
     from tlp_tether_sim.cli import simulate
-    from tlp_tether_sim.writers import RecordsWriter
+    from tlp_tether_sim.model import RECORD_COLUMNS
+    from tlp_tether_sim.writers import RecordsWriter, write_records
 
     print(f"\n{'simulate end to end':<28}{'N':>5}{'stepper':>9}{'simulate':>10}{'ratio':>8}")
-    for n in (14, 100):
+    for n in (14, 100, 120):
         p = load_preset("tether", nodes=n)
-        simulate(p, 20.0)  # compile / load the cache
+        simulate(p, 20.0)  # compile / load the caches, the CSV formatter's too
+        with tempfile.TemporaryDirectory() as tmp:
+            write_records(Path(tmp) / "warm.csv", np.zeros((2, len(RECORD_COLUMNS))), p)
         stepper_rtf, _, _ = ours(p, duration)
         with tempfile.TemporaryDirectory() as tmp:
             t0 = time.perf_counter()  # what cmd_simulate does
