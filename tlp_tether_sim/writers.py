@@ -231,7 +231,8 @@ def write_records(path: Path, records: np.ndarray, params: TetherParameters, eve
 class RecordsWriter:
     """Streams records into a CSV while the run goes on: blocks are formatted (compiled,
     without the GIL) and written by a thread while the compiled stepper, also without the
-    GIL, goes on, so on two cores writing costs the run little (5 % at N = 14). ``finish`` writes the JSON sidecar once the run's results are known.
+    GIL, goes on, so on two cores writing costs the run little (5 % at N = 14). ``finish``
+    writes the JSON sidecar once the run's results are known.
 
     Parameters
     ----------

@@ -42,6 +42,7 @@ from nav_msgs.msg import Path
 from rcl_interfaces.msg import (FloatingPointRange, IntegerRange, ParameterDescriptor,
                                 SetParametersResult)
 from rclpy.clock import Clock, ClockType
+from rclpy.event_handler import PublisherEventCallbacks
 from rclpy.exceptions import ParameterException
 from rclpy.node import Node
 from rclpy.parameter import Parameter
@@ -170,8 +171,14 @@ class Simulator(Node):
         qos = lambda: QoSProfile(depth=10)  # noqa: E731
         over = QoSOverridingOptions.with_default_policies()
 
-        def pub(msg_type, name):
-            return self.create_publisher(msg_type, name, qos(), qos_overriding_options=over)
+        # no publisher-side QoS event handlers: each would be one more entity in every wait of
+        # the executor (two per publisher, 0.6 ms a wait in all); a subscriber with an
+        # incompatible QoS is still reported, by its own node
+        quiet = PublisherEventCallbacks(use_default_callbacks=False)
+
+        def pub(msg_type, name, depth=10):
+            return self.create_publisher(msg_type, name, QoSProfile(depth=depth),
+                                         qos_overriding_options=over, event_callbacks=quiet)
 
         self.pub_tip = pub(Vector3Stamped, ifc.TIP_DISPLACEMENT)
         self.pub_total = pub(Float64, ifc.STRESS_TOTAL)
@@ -183,8 +190,9 @@ class Simulator(Node):
         self.pub_damage_rate = pub(Float64, ifc.DAMAGE_RATE)
         self.pub_shape = pub(Path, ifc.TETHER_SHAPE)
         self.pub_top_force = pub(Vector3Stamped, ifc.TOP_FORCE)
-        self.pub_diag = self.create_publisher(DiagnosticArray, ifc.DIAGNOSTICS, 10)
-        self.pub_clock = (self.create_publisher(ClockMsg, ifc.CLOCK, 10)
+        self.pub_diag = self.create_publisher(DiagnosticArray, ifc.DIAGNOSTICS, 10,
+                                              event_callbacks=quiet)
+        self.pub_clock = (self.create_publisher(ClockMsg, ifc.CLOCK, 10, event_callbacks=quiet)
                           if self.get_parameter("publish_clock").value or self.sync else None)
         self._command_topic = self.resolve_topic_name(ifc.TENSION_COMMAND)
         self.create_subscription(Float64, ifc.TENSION_COMMAND, self._on_command, qos(),
