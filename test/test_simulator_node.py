@@ -570,17 +570,25 @@ def test_an_unstamped_jump_on_platform_motion_is_ramped_not_obeyed_at_once():
 
 
 def test_a_live_harmonic_amplitude_change_is_ramped_not_a_jump():
-    # 20 m of surge set at once would put the connector 20 m away in one step (a fibre strain
-    # far beyond the check); through the slew limit the run goes on
-    with ros_context() as (ctx, ex):
-        sim = make_sim(ctx, real_time_factor=0.0, top_boundary="motion",
-                       significant_wave_height=0.0, surge_frequency=0.5, surge_phase=1.0)
-        ex.add_node(sim)
-        assert spin_until(ex, lambda: sim.stepper.time > 2.0, 20)
-        result = sim.set_parameters([Parameter("surge_amplitude", value=20.0)])[0]
-        assert result.successful
-        t_set = sim.stepper.time
-        assert spin_until(ex, lambda: sim.stepper.time > t_set + 20.0, 30)
-        assert sim.stepper.status == "running", sim.stepper.message
-        assert sim.limiter.limited > 0
-        assert abs(sim.stepper.qd[-1]) <= 5.0 + 1e-9
+    # 20 m of surge set at once would put the connector up to 20 m away in one step (a fibre
+    # strain far beyond the check); through a 1 m/s slew limit the run goes on. The harmonic
+    # itself moves at most 1 m/s (20 m at 0.05 rad/s): a faster sideways top bends the finely
+    # meshed tendon beyond the check at the kink it makes, which is physics, not this test.
+    def run(limit):
+        with ros_context() as (ctx, ex):
+            sim = make_sim(ctx, real_time_factor=0.0, top_boundary="motion",
+                           significant_wave_height=0.0, surge_frequency=0.05, surge_phase=1.0,
+                           motion_speed_limit=limit)
+            ex.add_node(sim)
+            assert spin_until(ex, lambda: sim.stepper.time > 2.0, 20)
+            assert sim.set_parameters([Parameter("surge_amplitude", value=20.0)])[0].successful
+            t_set = sim.stepper.time
+            spin_until(ex, lambda: sim.stepper.time > t_set + 20.0
+                       or sim.stepper.status != "running", 30)
+            return sim.stepper.status, sim.stepper.message, sim.limiter.limited, sim.stepper.qd[-1]
+
+    status, message, limited, rate = run(1.0)
+    assert status == "running", message
+    assert limited > 0 and abs(rate) <= 1.0 + 1e-9
+    status, message, _, _ = run(100.0)  # the largest limit allowed: the jump stops the run
+    assert status == "failed", message  # the strain check or Newton stops it, before publishing

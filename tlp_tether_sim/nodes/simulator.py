@@ -189,6 +189,11 @@ class Simulator(Node):
         self.pub_utilisation = pub(Float64, ifc.UTILISATION)
         self.pub_damage_rate = pub(Float64, ifc.DAMAGE_RATE)
         self.pub_shape = pub(Path, ifc.TETHER_SHAPE)
+        self._shape_msg: Path | None = None
+        self._msg_tip, self._msg_force = Vector3Stamped(), Vector3Stamped()
+        self._msg_value = Float64()
+        self._msg_tip.header.frame_id = self._frame
+        self._msg_force.header = self._msg_tip.header
         self.pub_top_force = pub(Vector3Stamped, ifc.TOP_FORCE)
         self.pub_diag = self.create_publisher(DiagnosticArray, ifc.DIAGNOSTICS, 10,
                                               event_callbacks=quiet)
@@ -391,40 +396,43 @@ class Simulator(Node):
 
     # ---- outputs ------------------------------------------------------------------------------
     def _publish(self) -> None:
+        # the messages are built once and refilled: publish serialises them before it returns
         s = self.stepper
-        stamp = to_msg(s.time)
-        tip = Vector3Stamped()
-        tip.header.stamp = stamp
-        tip.header.frame_id = self._frame
+        tip, force, value = self._msg_tip, self._msg_force, self._msg_value
+        tip.header.stamp = to_msg(s.time)  # the header object is shared with force
         tip.vector.x = s.tip.transverse
         tip.vector.z = s.tip.axial
         self.pub_tip.publish(tip)
         axial, bending, total = s.stress_maxima(self._stresses)
-        self.pub_total.publish(Float64(data=total))
-        self.pub_bending.publish(Float64(data=bending))
-        self.pub_axial.publish(Float64(data=axial))
-        self.pub_tension.publish(Float64(data=s.tension))
-        self.pub_wave.publish(Float64(data=s.wave_elevation))
-        self.pub_utilisation.publish(Float64(data=self._utilisation))
+        for publisher, data in ((self.pub_total, total), (self.pub_bending, bending),
+                                (self.pub_axial, axial), (self.pub_tension, s.tension),
+                                (self.pub_wave, s.wave_elevation),
+                                (self.pub_utilisation, self._utilisation)):
+            value.data = float(data)
+            publisher.publish(value)
         if self.sync:
-            self.pub_damage_rate.publish(Float64(data=self.damage_rate[0]))
-        force = Vector3Stamped()
-        force.header = tip.header
+            value.data = float(self.damage_rate[0])
+            self.pub_damage_rate.publish(value)
         force.vector.x, force.vector.z = s.platform_force
         self.pub_top_force.publish(force)
 
     def _publish_shape(self) -> None:
         z, x = self.stepper.shape()
-        path = Path()
+        path = self._shape_msg
+        if path is None or len(path.poses) != len(z):
+            # built once: constructing N + 1 poses in Python each time cost 5 ms a message
+            path = self._shape_msg = Path()
+            path.header.frame_id = self._frame
+            for _ in range(len(z)):
+                pose = PoseStamped()
+                pose.header = path.header  # one header object, stamped once per message
+                pose.pose.orientation.w = 1.0
+                path.poses.append(pose)
         path.header.stamp = to_msg(self.stepper.time)
-        path.header.frame_id = self._frame
-        for zi, xi in zip(z, x):
-            pose = PoseStamped()
-            pose.header = path.header
-            pose.pose.position.x = float(xi)
-            pose.pose.position.z = float(zi)
-            pose.pose.orientation.w = 1.0
-            path.poses.append(pose)
+        for pose, zi, xi in zip(path.poses, z.tolist(), x.tolist()):
+            position = pose.pose.position
+            position.x = xi
+            position.z = zi
         self.pub_shape.publish(path)
 
     def _diagnostics(self) -> None:
