@@ -11,16 +11,11 @@ from rclpy.parameter import Parameter
 
 from tlp_tether_sim.control import make_law, run_law
 from tlp_tether_sim.convergence import BOUNDARIES, MESH_TOLERANCE, PRESET_NAMES, mesh_errors
-from tlp_tether_sim.model import (TONNE_FORCE, Beam, ParameterError, Stepper, load_preset,
-                                  natural_frequencies)
+from tlp_tether_sim.model import TONNE_FORCE, ParameterError, Stepper, load_preset
 from tlp_tether_sim.model.timestep import (AXIAL_STEPS_PER_PERIOD, STEPS_PER_PERIOD,
-                                           largest_time_step, resolve_time_step)
+                                           first_axial_hz, largest_time_step, resolve_time_step)
 
 T0 = 1562.5 * TONNE_FORCE
-
-
-def first_axial(p):
-    return natural_frequencies(Beam.from_parameters(p), p.tension).axial_hz[0]
 
 
 @pytest.mark.parametrize("preset", PRESET_NAMES)
@@ -51,7 +46,7 @@ def test_harmonic_tension_near_the_axial_mode_gets_a_step_that_resolves_it(omega
     p = load_preset("tether")
     law = make_law("harmonic", t0=T0, amplitude=0.2 * T0, omega=omega)
     q, note = resolve_time_step(p, law.content_hz)
-    f_axial = first_axial(p)
+    f_axial = first_axial_hz(p)
     if omega / (2 * math.pi) < 0.25 * f_axial:  # 6 rad/s: quasi-static, the default stays
         assert q is p and note == ""
     else:
@@ -81,7 +76,7 @@ def test_a_feedback_law_jumps_and_needs_the_axial_mode_resolved():
     law = make_law("feedback", t0=T0)
     assert math.isinf(law.content_hz)
     q, note = resolve_time_step(p, law.content_hz)
-    assert q.time_step <= 1.0 / (AXIAL_STEPS_PER_PERIOD * first_axial(p)) and "steps" in note
+    assert q.time_step <= 1.0 / (AXIAL_STEPS_PER_PERIOD * first_axial_hz(p)) and "steps" in note
 
 
 def test_simulate_chooses_the_step_says_so_and_refuses_a_chosen_step_too_long(tmp_path):
@@ -102,7 +97,7 @@ def test_the_node_refuses_a_harmonic_platform_motion_its_step_cannot_resolve():
     from test_simulator_node import make_sim
 
     p = load_preset("tether", top_boundary="motion")
-    f_axial = first_axial(p)  # fixed-fixed in motion
+    f_axial = first_axial_hz(p)  # fixed-fixed in motion
     too_fast = 2 * math.pi * 0.5 * f_axial  # half the axial frequency
     with ros_context() as (ctx, _):
         with pytest.raises(ParameterError, match="time_step"):

@@ -91,10 +91,7 @@ class Evidence:
         return self.outputs[study]["trends"][index]
 
     def params(self, study: str, case: str):
-        from .studies import STUDIES, case_parameters
-
-        s = STUDIES[study]()
-        return case_parameters(s, next(c for c in s.cases if c.label == case))
+        return _case_params(study, case)
 
     def duration(self, study: str) -> float:
         return float(self.outputs[study]["duration"])
@@ -268,6 +265,14 @@ def _compare(study: str, a: str, b: str, metric: str, relation: str, words: str)
         x, y = ev.mean(study, a, metric), ev.mean(study, b, metric)
         ok = {"<": x < y, ">": x > y}[relation]
         return ok, f"{words}: {a} {x:.4g}, {b} {y:.4g}"
+    return ours
+
+
+def _all(*checks: Callable[[Evidence], tuple[bool, str]]):
+    """All of ``checks`` hold; their evidence joined."""
+    def ours(ev: Evidence):
+        results = [check(ev) for check in checks]
+        return all(ok for ok, _ in results), "; ".join(text for _, text in results)
     return ours
 
 
@@ -459,7 +464,11 @@ def _static_stretch(study: str, case: str) -> float:
 
 
 def _case_params(study: str, case: str):
-    return Evidence({}).params(study, case)
+    """The parameters a case of a study runs with."""
+    from .studies import STUDIES, case_parameters
+
+    s = STUDIES[study]()
+    return case_parameters(s, next(c for c in s.cases if c.label == case))
 
 
 def _below_stretch(study: str, case: str, paper: float) -> Callable[[Evidence], tuple[str, str]]:
@@ -650,15 +659,11 @@ def _ledger_claims() -> list[Claim]:
                                                                    unit="m")))),
         ("displacements_fall_1562", "sec. 4.1.1", "the absolute axial and transverse "
          "displacements decrease as the tension rises (0 -> 1562.5 t)",
-         _check("both fall", lambda ev: (
+         _check("both fall", _all(
              _compare("tether_tension", T1562, "T=0t", "max_abs_axial_displacement", "<",
-                      "max |u|")(ev)[0]
-             and _compare("tether_tension", T1562, "T=0t", "max_abs_transverse_displacement",
-                          "<", "max |v|")(ev)[0],
-             _compare("tether_tension", T1562, "T=0t", "max_abs_axial_displacement", "<",
-                      "max |u|")(ev)[1] + "; "
-             + _compare("tether_tension", T1562, "T=0t", "max_abs_transverse_displacement", "<",
-                        "max |v|")(ev)[1]), _stretch_dominates)),
+                      "max |u|"),
+             _compare("tether_tension", T1562, "T=0t", "max_abs_transverse_displacement", "<",
+                      "max |v|")), _stretch_dominates)),
         ("v_1562", "sec. 4.1.1, Fig. 11", "max transverse displacement 0.8495 m at 1562.5 t",
          _value("tether_tension", T1562, "max_abs_transverse_displacement", 0.8495, 1.0, "m")),
         ("u_1562", "sec. 4.1.1, Fig. 11", "max axial displacement 0.0551 m at 1562.5 t",

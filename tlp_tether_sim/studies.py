@@ -19,7 +19,7 @@ import numpy as np
 from .model import TONNE_FORCE, Beam, TetherParameters, load_preset, natural_frequencies
 from .analysis.design import UTILISATION_BASIS
 from .model.stepper import csv_column
-from .sweep import METRICS, aggregate, make_task, run_tasks
+from .sweep import METRICS, aggregate, make_task, run_parameters, run_tasks
 from .writers import write_table
 
 MPA = 1e6
@@ -363,16 +363,8 @@ REFINED = (MAX_STRESS, MAX_U, MAX_V)
 
 
 def case_parameters(study: Study, case: Case) -> TetherParameters:
-    """The parameters of one case, with the step :func:`resolve_time_step` gives its law."""
-    from .control import make_law
-    from .model.timestep import resolve_time_step
-
-    p = load_preset(study.preset, **case.changes)
-    drive = 0.0
-    if case.law:
-        spec = dict(case.law)
-        drive = make_law(spec.pop("mode"), t0=p.tension, **spec).content_hz
-    return resolve_time_step(p, drive, explicit="time_step" in case.changes)[0]
+    """The parameters of one case, with the step its runs take (:func:`run_parameters`)."""
+    return run_parameters(load_preset(study.preset, **case.changes), case.law, case.changes)[0]
 
 
 def case_modes(p: TetherParameters, count: int = 40) -> dict[str, np.ndarray]:

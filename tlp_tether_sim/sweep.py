@@ -15,11 +15,12 @@ from typing import Any, Iterable, Sequence
 
 import numpy as np
 
-from .analysis.spectra import dominant_frequencies, psd, variance_share_above
+from .analysis.spectra import psd, spectrum_peaks, variance_share_above
 from .analysis.statistics import growth_ratio, mean_upcrossings
-from .control import make_law, run_law
+from .control import TensionLaw, make_law, run_law
 from .analysis.design import fatigue_counter
-from .model import SimulationError, Stepper, load_parameter_file, load_preset
+from .model import (SimulationError, Stepper, TetherParameters, load_parameter_file,
+                    load_preset)
 from .model.timestep import resolve_time_step
 from .model.waves import sea_peak_frequency
 
@@ -55,6 +56,21 @@ def make_task(*, preset: str, duration: float, seed: int, changes: dict[str, Any
             "config": config}
 
 
+def run_parameters(p: TetherParameters, law_spec: dict[str, Any], changes: dict[str, Any]
+                   ) -> tuple[TetherParameters, TensionLaw | None]:
+    """The tension law of ``law_spec`` (None for none) and ``p`` with the step that resolves
+    it (:func:`~tlp_tether_sim.model.timestep.resolve_time_step`; a ``time_step`` among
+    ``changes`` is the user's and is refused rather than shortened)."""
+    law = None
+    if law_spec:
+        spec = dict(law_spec)
+        law = make_law(spec.pop("mode"), t0=spec.pop("t0", p.tension), t_min=p.tension_min,
+                       t_max=p.tension_max, **spec)
+    p, _ = resolve_time_step(p, law.content_hz if law else 0.0,
+                             explicit="time_step" in changes)
+    return p, law
+
+
 def run_task(task: dict[str, Any]) -> dict[str, Any]:
     """Run one task; returns its metrics (and a decimated record when asked)."""
     changes = {**task["changes"], "wave_seed": task["seed"]}
@@ -62,15 +78,8 @@ def run_task(task: dict[str, Any]) -> dict[str, Any]:
         p = load_parameter_file(task["config"], changes)
     else:
         p = load_preset(task["preset"], **changes)
-    law_spec = task["law"]
     out: dict[str, Any] = {"label": task["label"], "seed": task["seed"], "status": "ok"}
-    law = None
-    if law_spec:
-        spec = dict(law_spec)
-        law = make_law(spec.pop("mode"), t0=spec.pop("t0", p.tension), t_min=p.tension_min,
-                       t_max=p.tension_max, **spec)
-    p, _ = resolve_time_step(p, law.content_hz if law else 0.0,
-                             explicit="time_step" in task["changes"])
+    p, law = run_parameters(p, task["law"], task["changes"])
     out["time_step"] = p.time_step
     stepper = Stepper(p)
     counter = fatigue_counter(p) if task.get("fatigue") else None
@@ -81,6 +90,8 @@ def run_task(task: dict[str, Any]) -> dict[str, Any]:
         out.update({k: math.nan for k in METRICS}, status=f"diverged: {err}")
         return out
     t, u, v = rec.time, rec.tip_axial_displacement, rec.tip_transverse_displacement
+    f, pu = psd(t, u)  # once each, for the peaks, the high-frequency share and the figures
+    pv = psd(t, v)[1]
     out.update({
         "max_abs_axial_displacement": float(np.max(np.abs(u))),
         "max_abs_transverse_displacement": float(np.max(np.abs(v))),
@@ -90,8 +101,8 @@ def run_task(task: dict[str, Any]) -> dict[str, Any]:
         "max_total_stress": float(rec.max_total_stress.max()),
         "max_bending_stress": float(rec.max_bending_stress.max()),
         "max_abs_axial_stress": float(np.max(np.abs(rec.max_axial_stress))),
-        "axial_peak_frequency": dominant_frequencies(t, u, 1)[0],
-        "transverse_peak_frequency": dominant_frequencies(t, v, 1)[0],
+        "axial_peak_frequency": spectrum_peaks(f, pu, 1)[0],
+        "transverse_peak_frequency": spectrum_peaks(f, pv, 1)[0],
         "min_tension": float(rec.tension.min()), "max_tension": float(rec.tension.max()),
         "max_utilisation": float(rec.utilisation.max()),
         "min_effective_tension": float(rec.min_effective_tension.min()),
@@ -101,15 +112,14 @@ def run_task(task: dict[str, Any]) -> dict[str, Any]:
         "axial_cycles": mean_upcrossings(u), "transverse_cycles": mean_upcrossings(v),
         "transverse_growth": growth_ratio(v),
         "axial_high_frequency_share": variance_share_above(
-            t, u, HIGH_FREQUENCY_MULTIPLE * sea_peak_frequency(p)),
+            f, pu, HIGH_FREQUENCY_MULTIPLE * sea_peak_frequency(p)),
     })
     if counter is not None:
         damage, _ = counter.result()
         out["damage_per_section"] = [float(d) for d in damage]
         out["simulated_duration"] = float(rec.time[-1] - rec.time[0]) + p.time_step
     if task["keep_record"]:
-        f, pu = psd(t, u)
-        out["psd"] = {"frequency": f, "axial": pu, "transverse": psd(t, v)[1]}
+        out["psd"] = {"frequency": f, "axial": pu, "transverse": pv}
         every = max(1, len(rec) // 20000)
         out["record"] = rec[::every]
     return out

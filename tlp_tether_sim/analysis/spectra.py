@@ -36,9 +36,14 @@ def psd(time: np.ndarray, values: np.ndarray, *, segment_seconds: float | None =
 
 def dominant_frequencies(time: np.ndarray, values: np.ndarray, count: int = 3) -> list[float]:
     """Frequencies of the ``count`` highest local maxima of the PSD [Hz], strongest first."""
+    return spectrum_peaks(*psd(time, values), count)
+
+
+def spectrum_peaks(f: np.ndarray, p: np.ndarray, count: int = 3) -> list[float]:
+    """Frequencies of the ``count`` highest local maxima of a PSD ``p`` at ``f`` [Hz],
+    strongest first (the highest value when it has no local maximum)."""
     from scipy.signal import find_peaks
 
-    f, p = psd(time, values)
     peaks, _ = find_peaks(p)
     if len(peaks) == 0:
         return [float(f[np.argmax(p)])]
@@ -46,8 +51,7 @@ def dominant_frequencies(time: np.ndarray, values: np.ndarray, count: int = 3) -
     return [float(f[i]) for i in order[:count]]
 
 
-def variance_share_above(time: np.ndarray, values: np.ndarray, f_cut: float) -> float:
-    """Share of the variance of ``values`` at frequencies above ``f_cut`` [Hz] (Welch) [-]."""
-    f, p = psd(time, values)
+def variance_share_above(f: np.ndarray, p: np.ndarray, f_cut: float) -> float:
+    """Share of the variance in a PSD ``p`` at ``f`` that lies above ``f_cut`` [Hz] [-]."""
     total = float(np.trapezoid(p, f))
     return float(np.trapezoid(p[f >= f_cut], f[f >= f_cut]) / total) if total > 0 else 0.0

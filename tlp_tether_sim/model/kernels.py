@@ -187,29 +187,16 @@ def make_scratch(n: int, sea: Sea) -> Scratch:
 @njit(cache=True, fastmath=FAST)
 def _project(right: np.ndarray, right_w: np.ndarray, x: np.ndarray, y: np.ndarray,
              out_x: np.ndarray, out_y: np.ndarray) -> None:
-    """out_x = right @ x, out_y = right_w @ y (the depth factors' right factors, (r, P))."""
+    """out_x = right @ x, out_y = right_w @ y: the depth factors' right factors (r, P) on
+    the phases, and their left factor (N, r), given twice, on the result."""
     for k in range(right.shape[0]):
         a = 0.0
         b = 0.0
-        for p in range(x.shape[0]):
+        for p in range(right.shape[1]):  # x, y may be longer (the reduced rows' width)
             a += right[k, p] * x[p]
             b += right_w[k, p] * y[p]
         out_x[k] = a
         out_y[k] = b
-
-
-@njit(cache=True, fastmath=FAST)
-def _expand(left: np.ndarray, x: np.ndarray, y: np.ndarray, out_x: np.ndarray,
-            out_y: np.ndarray) -> None:
-    """out_x = left @ x, out_y = left @ y (the depth factors' left factor, (N, r))."""
-    for i in range(left.shape[0]):
-        a = 0.0
-        b = 0.0
-        for k in range(left.shape[1]):
-            a += left[i, k] * x[k]
-            b += left[i, k] * y[k]
-        out_x[i] = a
-        out_y[i] = b
 
 
 @njit(cache=True, fastmath=FAST)
@@ -241,8 +228,8 @@ def sea_kinematics(sea: Sea, scheme: Scheme, scratch: Scratch, t: float) -> None
     _project(sea.hor_right, sea.hor_right_w, c, s, red[0], red[1])  # W_y ~ cos, dW_y ~ sin
     _project(sea.ver_right, sea.ver_right_w, s, c, red[2], red[3])  # W_x ~ sin, dW_x ~ cos
     kin = scratch.kin
-    _expand(sea.hor_left, red[0], red[1], kin[0], kin[2])
-    _expand(sea.ver_left, red[2], red[3], kin[1], kin[3])
+    _project(sea.hor_left, sea.hor_left, red[0], red[1], kin[0], kin[2])
+    _project(sea.ver_left, sea.ver_left, red[2], red[3], kin[1], kin[3])
     for i in range(kin.shape[1]):
         kin[3, i] = -kin[3, i]  # dW_x = -sum omega a sinh/sinh cos
 
