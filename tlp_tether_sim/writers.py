@@ -127,7 +127,8 @@ def _put_g9(x: float, out: np.ndarray, pos: int, powers: np.ndarray) -> int:
 
     The nine digits are x * 10^(8 - e) rounded half to even. That product is rounded once in
     double precision, so a value within about 1e-16 (relative) of a decimal tie could round the
-    other way in its ninth digit (none in the tests' 370 000 values).
+    other way in its ninth digit (none among the 60 000 values of the test, nor among
+    370 000 checked when this was written).
     """
     if x != x:
         out[pos], out[pos + 1], out[pos + 2] = 110, 97, 110  # nan

@@ -176,9 +176,9 @@ class Simulator(Node):
         # incompatible QoS is still reported, by its own node
         quiet = PublisherEventCallbacks(use_default_callbacks=False)
 
-        def pub(msg_type, name, depth=10):
-            return self.create_publisher(msg_type, name, QoSProfile(depth=depth),
-                                         qos_overriding_options=over, event_callbacks=quiet)
+        def pub(msg_type, name):
+            return self.create_publisher(msg_type, name, qos(), qos_overriding_options=over,
+                                         event_callbacks=quiet)
 
         self.pub_tip = pub(Vector3Stamped, ifc.TIP_DISPLACEMENT)
         self.pub_total = pub(Float64, ifc.STRESS_TOTAL)
@@ -189,12 +189,13 @@ class Simulator(Node):
         self.pub_utilisation = pub(Float64, ifc.UTILISATION)
         self.pub_damage_rate = pub(Float64, ifc.DAMAGE_RATE)
         self.pub_shape = pub(Path, ifc.TETHER_SHAPE)
+        self.pub_top_force = pub(Vector3Stamped, ifc.TOP_FORCE)
+        # the outgoing messages, built once and refilled (see _publish)
         self._shape_msg: Path | None = None
         self._msg_tip, self._msg_force = Vector3Stamped(), Vector3Stamped()
         self._msg_value = Float64()
         self._msg_tip.header.frame_id = self._frame
         self._msg_force.header = self._msg_tip.header
-        self.pub_top_force = pub(Vector3Stamped, ifc.TOP_FORCE)
         self.pub_diag = self.create_publisher(DiagnosticArray, ifc.DIAGNOSTICS, 10,
                                               event_callbacks=quiet)
         self.pub_clock = (self.create_publisher(ClockMsg, ifc.CLOCK, 10, event_callbacks=quiet)
