@@ -37,6 +37,11 @@
     wave_components: 100
     wave_energy_fraction: 0.999
     wave_seed: 1
+    # Build-up (OrcaFlex's build-up stage; OpenFAST ramps too): waves and the platform's motion
+    # grow over two peak periods. An impulsive start rings the tendon's axial modes, which have
+    # no structural damping here and decay over minutes (a tension ripple that the extremes and
+    # the fatigue of every run would include, and twice the Newton iterations a step)
+    ramp_time: 20.0               # s
     # Current: the 1/7 power-law profile of DNV-RP-C205 (2010) 4.1.4 for a tidal current. The
     # surface speed is an assumption (the regression case has none, CurrMod 0): 0.5 m/s, a
     # moderate tidal current

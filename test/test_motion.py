@@ -283,3 +283,73 @@ def test_heave_is_limited_to_a_speed_whose_stress_wave_cannot_unload_the_tendon(
     assert s.drive[kernels.DRIVE_HEAVE] == pytest.approx(-0.1)
     s = heave_down(MotionLimiter(5.0, 0.2))  # at the surge limit, 5 m/s: the tendon buckles
     assert s.status == "failed" and "compression" in s.message
+
+
+def test_ramp_factor_is_a_smooth_build_up():
+    ramp = 20.0
+    t = np.linspace(-1.0, 25.0, 2601)
+    r = np.array([kernels.ramp_factor(x, ramp) for x in t])
+    assert r[t <= 0].max() == 0.0 and r[t >= ramp].min() == 1.0
+    assert kernels.ramp_factor(ramp / 2, ramp) == pytest.approx(0.5, abs=1e-15)
+    assert np.all(np.diff(r) >= 0.0)
+    rate = np.gradient(r, t)  # no jump in the rate or its derivative at either end
+    curvature = np.gradient(rate, t)
+    for end in (0.0, ramp):
+        near = np.abs(t - end) < 0.05
+        assert np.abs(rate[near]).max() < 1e-4 and np.abs(curvature[near]).max() < 2e-3
+    assert rate.max() == pytest.approx(1.875 / ramp, rel=1e-4)  # 30/16 at the middle
+
+
+def test_ramped_motion_rates_are_the_derivatives_of_the_ramped_motion():
+    from tlp_tether_sim.model.platform import ramped
+    motion = HarmonicMotion((2.0, 0.3, 0.01), (0.6, 0.9, 0.7), (0.4, 1.0, -0.5))
+    t = np.linspace(0.0, 12.0, 12001)
+    d = ramped(motion.drive(t), t, 10.0)
+    dt = t[1] - t[0]
+    for value, rate, acc in ((kernels.DRIVE_SURGE, kernels.DRIVE_SURGE_RATE,
+                              kernels.DRIVE_SURGE_ACCELERATION),
+                             (kernels.DRIVE_HEAVE, kernels.DRIVE_HEAVE_RATE,
+                              kernels.DRIVE_HEAVE_ACCELERATION),
+                             (kernels.DRIVE_PITCH, kernels.DRIVE_PITCH_RATE, None)):
+        scale = np.abs(d[:, rate]).max()
+        assert np.abs(np.gradient(d[:, value], dt) - d[:, rate])[1:-1].max() < 1e-5 * scale
+        if acc is not None:
+            assert (np.abs(np.gradient(d[:, rate], dt) - d[:, acc])[1:-1].max()
+                    < 1e-5 * np.abs(d[:, acc]).max())
+    assert d[0, kernels.DRIVE_SURGE] == 0.0 and d[0, kernels.DRIVE_SURGE_RATE] == 0.0
+    late = t >= 10.0
+    np.testing.assert_array_equal(d[late], motion.drive(t[late]))
+
+
+def test_ramp_builds_up_the_waves_but_not_the_current():
+    p = load_preset("tether", nodes=20, significant_wave_height=6.0)
+    ramp = 10.0
+    plain = Stepper(p).advance(p.tension, steps=750)
+    built = Stepper(p.replace(ramp_time=ramp)).advance(p.tension, steps=750)
+    t = plain.time
+    r = np.array([kernels.ramp_factor(x, ramp) for x in t])
+    np.testing.assert_allclose(built.wave_elevation, r * plain.wave_elevation, rtol=0,
+                               atol=1e-12)
+    # a current alone (calm sea) is not ramped: the same run with and without a ramp
+    calm = p.replace(significant_wave_height=0.0, current_speed=1.0)
+    a = Stepper(calm).advance(calm.tension, steps=200)
+    b = Stepper(calm.replace(ramp_time=ramp)).advance(calm.tension, steps=200)
+    np.testing.assert_allclose(b, a, rtol=1e-9, atol=1e-9)  # rounding of r w + (1 - r) w
+    assert np.abs(a.tip_transverse_displacement).max() > 0.1  # the current does move it
+
+
+def test_a_built_up_start_does_not_ring_the_axial_modes():
+    # an impulsive start of the platform's RAO motion rings the tendon's undamped axial modes
+    # for minutes (a tension ripple in every extreme and every fatigue cycle, and twice the
+    # Newton iterations); the shipped build-up removes it. Ripple: rms of the second difference
+    # of the top tension, 40 to 60 s
+    ripple, iterations = {}, {}
+    for ramp in (0.0, 20.0):
+        p = load_preset("tlp_tendon", nodes=14, ramp_time=ramp)
+        s = Stepper(p)
+        tension = s.advance(steps=3000).tension[2000:]
+        ripple[ramp] = np.sqrt(np.mean(np.diff(tension, 2) ** 2))
+        iterations[ramp] = s.iterations / 3000
+    assert load_preset("tlp_tendon").ramp_time == 20.0
+    assert ripple[20.0] < 0.05 * ripple[0.0]  # measured 313 N against 12.4 kN
+    assert iterations[20.0] < 1.1 < 1.9 < iterations[0.0]  # measured 1.02 and 2.09

@@ -58,8 +58,9 @@ DRIVE_COLUMNS = 9
 
 # Entries of ``Scratch.clock``: the time of the phases in ``Scratch.trig``, steps since they were
 # computed directly, steps since the iteration matrix was factorised (-1: none valid), the end
-# tension at that factorisation, 1 when ``Scratch.work[7]`` holds the last step's accelerations.
-_TRIG_TIME, _TRIG_AGE, _FACTOR_AGE, _FACTOR_TENSION, _PREVIOUS = range(5)
+# tension at that factorisation, how many of ``Scratch.work[7:9]`` hold the accelerations of the
+# steps before (0, 1, 2), 1 when the quadratic extrapolation predicted the last step better.
+_TRIG_TIME, _TRIG_AGE, _FACTOR_AGE, _FACTOR_TENSION, _PREVIOUS, _QUADRATIC = range(6)
 # Entries of ``Scratch.top``: pitch and pitch rate of the platform now, the force of the
 # connector on the tendon's top node (axial u, transverse v) at the last step [N].
 _PITCH, _PITCH_RATE, _REACTION_U, _REACTION_V = range(4)
@@ -118,6 +119,9 @@ class Sea(NamedTuple):
     ver_right_w: np.ndarray  # (r_v, P)
     rotation: np.ndarray     # (2, P) cos, sin of omega dt
     elevation: np.ndarray    # (2, P) a cos, a sin of omega alpha_f dt
+    current: np.ndarray      # (N,) the steady current's velocity at the nodes [m/s]
+    ramp: float              # build-up: the waves grow from 0 over this time [s] (0: at once)
+    lag: float               # alpha_f dt: from the kinematics' time to the step's end [s]
 
 
 class Scheme(NamedTuple):
@@ -137,14 +141,15 @@ class Scheme(NamedTuple):
 class Scratch(NamedTuple):
     """Work arrays and the state carried between steps."""
 
-    work: np.ndarray     # (8, 2N); row 7: the accelerations of the step before
+    work: np.ndarray     # (9, 2N); rows 7, 8: the accelerations one and two steps before
     kin: np.ndarray      # (5, N): w_y, w_x, dw_y, dw_x, relative velocity
     band: np.ndarray     # (2N, 9) the (factorised) iteration matrix
     profile: np.ndarray  # (3, N + 1) axial, bending, total stress
     trig: np.ndarray     # (2, P) cos, sin of the phases at clock[_TRIG_TIME]
     reduced: np.ndarray  # (4, max(r_h, r_v))
-    clock: np.ndarray    # (5,) see _TRIG_TIME...
+    clock: np.ndarray    # (6,) see _TRIG_TIME...
     top: np.ndarray      # (4,) see _PITCH...
+    coupling: np.ndarray  # (2, 9) the rows of a prescribed top in the iteration matrix
 
 
 def low_rank(factors: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -162,25 +167,43 @@ def low_rank(factors: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
 
 
 def make_sea(omega: np.ndarray, phase: np.ndarray, amplitude: np.ndarray, hor: np.ndarray,
-             ver: np.ndarray, dt: float, alpha_f: float) -> Sea:
-    """Pack the components and the (N, P) depth factors for the kernels."""
+             ver: np.ndarray, dt: float, alpha_f: float, current: np.ndarray | None = None,
+             ramp: float = 0.0) -> Sea:
+    """Pack the components and the (N, P) depth factors for the kernels; ``current`` (N,)
+    is the part of the omega = 0 component (the steady current) that ``ramp`` leaves alone."""
     hl, hr = low_rank(hor)
     vl, vr = low_rank(ver)
     rotation = np.vstack([np.cos(omega * dt), np.sin(omega * dt)])
     elevation = np.vstack([amplitude * np.cos(omega * alpha_f * dt),
                            amplitude * np.sin(omega * alpha_f * dt)])
+    current = np.zeros(hor.shape[0]) if current is None else np.asarray(current, float)
     return Sea(omega, phase, amplitude, hl, hr, np.ascontiguousarray(hr * omega), vl, vr,
-               np.ascontiguousarray(vr * omega), rotation, elevation)
+               np.ascontiguousarray(vr * omega), rotation, elevation, current, float(ramp),
+               alpha_f * dt)
+
+
+@njit(cache=True)
+def ramp_factor(t: float, ramp: float) -> float:
+    """The build-up of the waves and of the platform's motion at time ``t`` [s]: the quintic
+    smoothstep r = s^3 (10 - 15 s + 6 s^2), s = t / ``ramp``, from 0 to 1 with no jump in its
+    rate or its second derivative at either end (an impulsive start rings the tendon's stiff
+    axial modes); 1 from ``ramp`` on."""
+    if t >= ramp:
+        return 1.0
+    if t <= 0.0:
+        return 0.0
+    x = t / ramp
+    return x * x * x * (10.0 + x * (6.0 * x - 15.0))
 
 
 def make_scratch(n: int, sea: Sea) -> Scratch:
     """Fresh work arrays for N nodes and this sea (no kept matrix, phases to compute)."""
     p = sea.omega.shape[0]
     rank = max(sea.hor_right.shape[0], sea.ver_right.shape[0])
-    clock = np.array([0.0, 0.0, -1.0, 0.0, 0.0])
-    return Scratch(np.zeros((8, 2 * n)), np.zeros((5, n)), np.zeros((2 * n, 9)),
+    clock = np.array([0.0, 0.0, -1.0, 0.0, 0.0, 0.0])
+    return Scratch(np.zeros((9, 2 * n)), np.zeros((5, n)), np.zeros((2 * n, 9)),
                    np.zeros((3, n + 1)), np.zeros((2, p)), np.zeros((4, rank)), clock,
-                   np.zeros(4))
+                   np.zeros(4), np.zeros((2, 9)))
 
 
 # ---- kinematics -------------------------------------------------------------------------------
@@ -232,6 +255,12 @@ def sea_kinematics(sea: Sea, scheme: Scheme, scratch: Scratch, t: float) -> None
     _project(sea.ver_left, sea.ver_left, red[2], red[3], kin[1], kin[3])
     for i in range(kin.shape[1]):
         kin[3, i] = -kin[3, i]  # dW_x = -sum omega a sinh/sinh cos
+    if t < sea.ramp:  # the waves' part grows; the steady current is there from the start
+        r = ramp_factor(t, sea.ramp)
+        for i in range(kin.shape[1]):
+            kin[0, i] = r * kin[0, i] + (1.0 - r) * sea.current[i]
+            for row in range(1, 4):
+                kin[row, i] *= r
 
 
 @njit(cache=True)
@@ -242,7 +271,7 @@ def elevation_after_step(sea: Sea, scratch: Scratch) -> float:
     eta = 0.0
     for p in range(sea.omega.shape[0]):
         eta += sea.elevation[0, p] * c[p] + sea.elevation[1, p] * s[p]
-    return eta
+    return eta * ramp_factor(scratch.clock[_TRIG_TIME] + sea.lag, sea.ramp)
 
 
 # ---- the equations of motion ----------------------------------------------------------------
@@ -289,9 +318,11 @@ def residual(tether: Tether, kin: np.ndarray, q: np.ndarray, qd: np.ndarray, qdd
 
 @njit(cache=True)
 def iteration_matrix(tether: Tether, kin: np.ndarray, q: np.ndarray, tension: float,
-                     c_m: float, c_c: float, c_k: float, band: np.ndarray) -> None:
+                     c_m: float, c_c: float, c_k: float, band: np.ndarray,
+                     coupling: np.ndarray) -> None:
     """band = c_m dR/dqdd + c_c dR/dqd + c_k dR/dq (the leading terms), row-wise band; the rows
-    of a prescribed top are the identity."""
+    of a prescribed top are the identity, and ``coupling`` gets what they were (the
+    connector's reaction changes by them times a correction)."""
     n, h = tether.n, tether.h
     bw = (band.shape[1] - 1) // 2
     band[:, :] = 0.0
@@ -314,6 +345,7 @@ def iteration_matrix(tether: Tether, kin: np.ndarray, q: np.ndarray, tension: fl
         band[2 * i - 1, bw - 1] -= d * s
     if tether.motion:
         for k in range(2 * n - 2, 2 * n):
+            coupling[k - 2 * n + 2, :] = band[k, :]
             band[k, :] = 0.0
             band[k, bw] = 1.0
 
@@ -410,6 +442,22 @@ def platform_force(tether: Tether, scratch: Scratch, q: np.ndarray, tension: flo
     return -side, -tension
 
 
+@njit(cache=True)
+def _correct_reaction(scratch: Scratch, correction: np.ndarray, first: int) -> None:
+    """The connector's reaction (``scratch.top``) plus the top rows of the iteration matrix
+    times a Newton correction of the accelerations: the reaction at the corrected iterate."""
+    coupling = scratch.coupling
+    bw = (coupling.shape[1] - 1) // 2
+    for r in range(2):
+        k = first + r
+        change = 0.0
+        for c in range(coupling.shape[1]):
+            j = k - bw + c
+            if 0 <= j < first:
+                change += coupling[r, c] * correction[j]
+        scratch.top[_REACTION_U + r] += change
+
+
 # ---- one step ---------------------------------------------------------------------------------
 @njit(cache=True)
 def _prescribed(tether: Tether, drive: np.ndarray, k: int) -> tuple[float, float, float]:
@@ -445,11 +493,17 @@ def gen_alpha_step(tether: Tether, sea: Sea, scheme: Scheme, scratch: Scratch, q
     if kept and not tether.motion:
         ref = clock[_FACTOR_TENSION]
         kept = abs(tension - ref) <= REFACTOR_TENSION_CHANGE * max(abs(ref), 1.0)
-    previous = scratch.work[7]
-    if clock[_PREVIOUS] > 0.0:
-        # the accelerations extrapolated from the last two steps: the first correction is then
-        # of order (omega dt)^2 smaller than from the last step's, and mostly below the
-        # tolerance (1.01 Newton iterations a step at N = 14, 1.28 at N = 120; 1.97 before)
+    previous, before = scratch.work[7], scratch.work[8]
+    if clock[_PREVIOUS] > 1.0 and clock[_QUADRATIC] > 0.0:
+        # the accelerations extrapolated from the last three steps (quadratic): the first
+        # correction is then of order (omega dt)^3 of the accelerations, mostly below the
+        # tolerance, also for a top that follows the waves (linear extrapolation left it at
+        # the tolerance there: 1.9 Newton iterations a step against 1.0 for a force top); but
+        # it amplifies a ripple of the short modes more, so it is used only while it predicts
+        # better than the linear one
+        for k in range(dof):
+            a_new[k] = 3.0 * (qdd[k] - previous[k]) + before[k]
+    elif clock[_PREVIOUS] > 0.0:
         for k in range(dof):
             a_new[k] = 2.0 * qdd[k] - previous[k]
     else:
@@ -479,7 +533,7 @@ def gen_alpha_step(tether: Tether, sea: Sea, scheme: Scheme, scratch: Scratch, q
             res[k] = 0.0
         if not kept or (fresh == 0 and it > SLOW_ITERATIONS):
             iteration_matrix(tether, scratch.kin, qa, tension, 1.0 - am, (1.0 - af) * gdt,
-                             (1.0 - af) * bdt2, scratch.band)
+                             (1.0 - af) * bdt2, scratch.band, scratch.coupling)
             if not band_lu(scratch.band):
                 clock[_FACTOR_AGE] = -1.0
                 return SINGULAR
@@ -498,14 +552,26 @@ def gen_alpha_step(tether: Tether, sea: Sea, scheme: Scheme, scratch: Scratch, q
         if not math.isfinite(largest):
             clock[_FACTOR_AGE] = -1.0
             return NON_FINITE
+        if tether.motion:  # the reaction at the corrected iterate, to first order
+            _correct_reaction(scratch, res, first)
         if largest * bdt2 <= scheme.tol:
             break
     else:
         clock[_FACTOR_AGE] = -1.0
         return NOT_CONVERGED
     clock[_FACTOR_AGE] += 1.0
+    if clock[_PREVIOUS] > 1.0:  # which extrapolation came closer to this step's result
+        miss_linear = 0.0
+        miss_quadratic = 0.0
+        for k in range(first):
+            linear = 2.0 * qdd[k] - previous[k]
+            miss_linear = max(miss_linear, abs(a_new[k] - linear))
+            miss_quadratic = max(miss_quadratic, abs(a_new[k] - linear - qdd[k] + 2.0
+                                                     * previous[k] - before[k]))
+        clock[_QUADRATIC] = 1.0 if miss_quadratic < miss_linear else 0.0
+    before[:] = previous
     previous[:] = qdd
-    clock[_PREVIOUS] = 1.0
+    clock[_PREVIOUS] = min(clock[_PREVIOUS] + 1.0, 2.0)
     for k in range(dof):
         if k < first:
             q[k] = q_pred[k] + bdt2 * a_new[k]
@@ -537,7 +603,8 @@ def solve_acceleration(tether: Tether, sea: Sea, scheme: Scheme, scratch: Scratc
     first = 2 * n - 2 if tether.motion else 2 * n
     for k in range(first, 2 * n):
         out[k] = 0.0
-    iteration_matrix(tether, scratch.kin, q, drive[DRIVE_TENSION], 1.0, 0.0, 0.0, scratch.band)
+    iteration_matrix(tether, scratch.kin, q, drive[DRIVE_TENSION], 1.0, 0.0, 0.0, scratch.band,
+                     scratch.coupling)
     scratch.clock[_FACTOR_AGE] = -1.0
     scratch.clock[_PREVIOUS] = 0.0  # a new state: no previous step to extrapolate from
     if not band_lu(scratch.band):

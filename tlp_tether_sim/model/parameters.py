@@ -191,6 +191,11 @@ SPECS: tuple[Spec, ...] = (
     Spec("peak_enhancement", float, "-",
          "JONSWAP peak enhancement factor gamma (DNV-RP-C205: 1 to 7; 1 is Pierson-Moskowitz)",
          default=3.3, low=1.0, high=7.0, live=True),
+    Spec("ramp_time", float, "s",
+         "Build-up: the wave kinematics and the platform's own motion (harmonic, rao) grow from "
+         "0 to full over this time (a quintic smoothstep), as in OrcaFlex's build-up stage; the "
+         "current and the tension act from the start. 0: an impulsive start (the paper)",
+         default=0.0, low=0.0, high=3600.0),
     Spec("current_speed", float, "m/s",
          "Steady current at the surface along the wave direction (signed: + down-wave); it "
          "enters the Morison drag through the relative velocity", default=0.0, low=-5.0,
@@ -318,6 +323,7 @@ class TetherParameters:
     spectrum: str = "pierson_moskowitz"
     peak_period: float = 12.0
     peak_enhancement: float = 3.3
+    ramp_time: float = 0.0
     current_speed: float = 0.0
     current_profile: str = "uniform"
     current_exponent: float = 1.0 / 7.0

@@ -244,6 +244,29 @@ def _response_sums(t: np.ndarray, omega: np.ndarray, phase: np.ndarray, re: np.n
             out[j, k, 0], out[j, k, 1], out[j, k, 2] = v, r, a
 
 
+def ramped(drive: np.ndarray, times: np.ndarray, ramp: float) -> np.ndarray:
+    """``drive`` (S, DRIVE_COLUMNS) at ``times`` (S,) [s] times the build-up factor r(t) of
+    :func:`~.kernels.ramp_factor`, the rates and accelerations by the product rule
+    (r x)' = r x' + r' x, (r x)'' = r x'' + 2 r' x' + r'' x; unchanged from t = ``ramp`` on."""
+    t = np.asarray(times, dtype=float)
+    if ramp <= 0.0 or not np.any(t < ramp):
+        return drive
+    early = t < ramp
+    x = np.clip(t[early], 0.0, ramp) / ramp
+    r = x**3 * (10.0 + x * (6.0 * x - 15.0))
+    r1 = 30.0 * x**2 * (1.0 - x) ** 2 / ramp
+    r2 = 60.0 * x * (1.0 - x) * (1.0 - 2.0 * x) / ramp**2
+    out = drive.copy()
+    for dof in DEGREES_OF_FREEDOM:
+        col_value, col_rate, col_acc = _COLUMNS[dof]
+        x, v = drive[early, col_value], drive[early, col_rate]
+        out[early, col_value] = r * x
+        out[early, col_rate] = r * v + r1 * x
+        if col_acc is not None:
+            out[early, col_acc] = r * drive[early, col_acc] + 2.0 * r1 * v + r2 * x
+    return out
+
+
 class SampledMotion:
     """The platform's motion from timed samples (the ``topic`` source of the simulator node).
 

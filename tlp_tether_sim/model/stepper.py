@@ -35,7 +35,7 @@ from .beam import Beam
 from .current import current_velocities
 from .kernels import DRIVE_COLUMNS, DRIVE_TENSION, Scheme, Tether
 from .parameters import SPEC_BY_NAME, ParameterError, TetherParameters
-from .platform import DEGREES_OF_FREEDOM, HarmonicMotion, motion_source
+from .platform import DEGREES_OF_FREEDOM, HarmonicMotion, motion_source, ramped
 from .statics import static_equilibrium
 from .waves import WaveField, elevation_at
 
@@ -207,7 +207,7 @@ class Stepper:
         self._drive[DRIVE_TENSION] = self.tension
         if self.motion:
             if self._motion is not None:
-                self._drive[:] = self._motion.drive([0.0])[0]
+                self._drive[:] = self.motion_drive([0.0])[0]
             self._drive[DRIVE_TENSION] = 0.0
             # a connector away from neutral at t = 0: the quasi-static shape of a taut rod, the
             # offsets and their rates growing linearly from the anchor
@@ -287,7 +287,7 @@ class Stepper:
             phase = np.append(w.phase, 0.0)
             amplitude = np.append(w.amplitude, 0.0)
         self._sea = kernels.make_sea(omega, phase, amplitude, hor, ver, p.time_step,
-                                     self._scheme.alpha_f)
+                                     self._scheme.alpha_f, self._current, p.ramp_time)
         self._scratch = kernels.make_scratch(p.nodes, self._sea)
         self._motion = motion_source(p, w.omega, w.phase, w.amplitude)
 
@@ -335,7 +335,7 @@ class Stepper:
         (S, DRIVE_COLUMNS) (``harmonic`` and ``rao``; ``topic`` needs the rows given)."""
         if self._motion is None:
             raise ValueError("motion_source 'topic': give the platform motion (motion=...)")
-        return self._motion.drive(times)
+        return ramped(self._motion.drive(times), times, self.params.ramp_time)
 
     def _drive_rows(self, tensions, steps: int | None, motion: np.ndarray | None) -> np.ndarray:
         """The drive array of an :meth:`advance` call."""
