@@ -59,8 +59,8 @@ DRIVE_COLUMNS = 9
 # Entries of ``Scratch.clock``: the time of the phases in ``Scratch.trig``, steps since they were
 # computed directly, steps since the iteration matrix was factorised (-1: none valid), the end
 # tension at that factorisation, how many of ``Scratch.work[7:9]`` hold the accelerations of the
-# steps before (0, 1, 2), 1 when the quadratic extrapolation predicted the last step better.
-_TRIG_TIME, _TRIG_AGE, _FACTOR_AGE, _FACTOR_TENSION, _PREVIOUS, _QUADRATIC = range(6)
+# steps before (0, 1, 2).
+_TRIG_TIME, _TRIG_AGE, _FACTOR_AGE, _FACTOR_TENSION, _PREVIOUS = range(5)
 # Entries of ``Scratch.top``: pitch and pitch rate of the platform now, the force of the
 # connector on the tendon's top node (axial u, transverse v) at the last step [N].
 _PITCH, _PITCH_RATE, _REACTION_U, _REACTION_V = range(4)
@@ -141,13 +141,14 @@ class Scheme(NamedTuple):
 class Scratch(NamedTuple):
     """Work arrays and the state carried between steps."""
 
-    work: np.ndarray     # (9, 2N); rows 7, 8: the accelerations one and two steps before
+    work: np.ndarray     # (10, 2N); rows 7, 8: the accelerations one and two steps before,
+    #                      row 9: each DOF's rule of extrapolation (0, 1, 2)
     kin: np.ndarray      # (5, N): w_y, w_x, dw_y, dw_x, relative velocity
     band: np.ndarray     # (2N, 9) the (factorised) iteration matrix
     profile: np.ndarray  # (3, N + 1) axial, bending, total stress
     trig: np.ndarray     # (2, P) cos, sin of the phases at clock[_TRIG_TIME]
     reduced: np.ndarray  # (4, max(r_h, r_v))
-    clock: np.ndarray    # (6,) see _TRIG_TIME...
+    clock: np.ndarray    # (5,) see _TRIG_TIME...
     top: np.ndarray      # (4,) see _PITCH...
     coupling: np.ndarray  # (2, 9) the rows of a prescribed top in the iteration matrix
 
@@ -200,8 +201,8 @@ def make_scratch(n: int, sea: Sea) -> Scratch:
     """Fresh work arrays for N nodes and this sea (no kept matrix, phases to compute)."""
     p = sea.omega.shape[0]
     rank = max(sea.hor_right.shape[0], sea.ver_right.shape[0])
-    clock = np.array([0.0, 0.0, -1.0, 0.0, 0.0, 0.0])
-    return Scratch(np.zeros((9, 2 * n)), np.zeros((5, n)), np.zeros((2 * n, 9)),
+    clock = np.array([0.0, 0.0, -1.0, 0.0, 0.0])
+    return Scratch(np.zeros((10, 2 * n)), np.zeros((5, n)), np.zeros((2 * n, 9)),
                    np.zeros((3, n + 1)), np.zeros((2, p)), np.zeros((4, rank)), clock,
                    np.zeros(4), np.zeros((2, 9)))
 
@@ -493,16 +494,21 @@ def gen_alpha_step(tether: Tether, sea: Sea, scheme: Scheme, scratch: Scratch, q
     if kept and not tether.motion:
         ref = clock[_FACTOR_TENSION]
         kept = abs(tension - ref) <= REFACTOR_TENSION_CHANGE * max(abs(ref), 1.0)
-    previous, before = scratch.work[7], scratch.work[8]
-    if clock[_PREVIOUS] > 1.0 and clock[_QUADRATIC] > 0.0:
-        # the accelerations extrapolated from the last three steps (quadratic): the first
-        # correction is then of order (omega dt)^3 of the accelerations, mostly below the
-        # tolerance, also for a top that follows the waves (linear extrapolation left it at
-        # the tolerance there: 1.9 Newton iterations a step against 1.0 for a force top); but
-        # it amplifies a ripple of the short modes more, so it is used only while it predicts
-        # better than the linear one
+    previous, before, choice = scratch.work[7], scratch.work[8], scratch.work[9]
+    if clock[_PREVIOUS] > 1.0:
+        # each DOF's acceleration extrapolated by the rule that came closest on the last step
+        # (``choice``): linear 2 a0 - a1, quadratic 3 (a0 - a1) + a2 (of order (omega dt)^3:
+        # a top that follows the waves, where the linear rule left the first correction at
+        # the tolerance) or a0 + a1 - a2, exact for a trend plus an alternating ripple (the
+        # shortest modes, barely damped, which the other two amplify four and eight times)
         for k in range(dof):
-            a_new[k] = 3.0 * (qdd[k] - previous[k]) + before[k]
+            c = choice[k]
+            if c == 0.0:
+                a_new[k] = 2.0 * qdd[k] - previous[k]
+            elif c == 1.0:
+                a_new[k] = 3.0 * (qdd[k] - previous[k]) + before[k]
+            else:
+                a_new[k] = qdd[k] + previous[k] - before[k]
     elif clock[_PREVIOUS] > 0.0:
         for k in range(dof):
             a_new[k] = 2.0 * qdd[k] - previous[k]
@@ -560,15 +566,15 @@ def gen_alpha_step(tether: Tether, sea: Sea, scheme: Scheme, scratch: Scratch, q
         clock[_FACTOR_AGE] = -1.0
         return NOT_CONVERGED
     clock[_FACTOR_AGE] += 1.0
-    if clock[_PREVIOUS] > 1.0:  # which extrapolation came closer to this step's result
-        miss_linear = 0.0
-        miss_quadratic = 0.0
+    if clock[_PREVIOUS] > 1.0:  # which rule would have come closest to this step's result
         for k in range(first):
-            linear = 2.0 * qdd[k] - previous[k]
-            miss_linear = max(miss_linear, abs(a_new[k] - linear))
-            miss_quadratic = max(miss_quadratic, abs(a_new[k] - linear - qdd[k] + 2.0
-                                                     * previous[k] - before[k]))
-        clock[_QUADRATIC] = 1.0 if miss_quadratic < miss_linear else 0.0
+            linear = abs(a_new[k] - 2.0 * qdd[k] + previous[k])
+            quadratic = abs(a_new[k] - 3.0 * (qdd[k] - previous[k]) - before[k])
+            ripple = abs(a_new[k] - qdd[k] - previous[k] + before[k])
+            if linear <= quadratic and linear <= ripple:
+                choice[k] = 0.0
+            else:
+                choice[k] = 1.0 if quadratic <= ripple else 2.0
     before[:] = previous
     previous[:] = qdd
     clock[_PREVIOUS] = min(clock[_PREVIOUS] + 1.0, 2.0)
