@@ -304,21 +304,16 @@ def test_ramped_motion_rates_are_the_derivatives_of_the_ramped_motion():
     from tlp_tether_sim.model.platform import ramped
     motion = HarmonicMotion((2.0, 0.3, 0.01), (0.6, 0.9, 0.7), (0.4, 1.0, -0.5))
     t = np.linspace(0.0, 12.0, 12001)
-    d = ramped(motion.drive(t), t, 10.0)
+    d = ramped(motion.states(t), t, 10.0)
     dt = t[1] - t[0]
-    for value, rate, acc in ((kernels.DRIVE_SURGE, kernels.DRIVE_SURGE_RATE,
-                              kernels.DRIVE_SURGE_ACCELERATION),
-                             (kernels.DRIVE_HEAVE, kernels.DRIVE_HEAVE_RATE,
-                              kernels.DRIVE_HEAVE_ACCELERATION),
-                             (kernels.DRIVE_PITCH, kernels.DRIVE_PITCH_RATE, None)):
-        scale = np.abs(d[:, rate]).max()
-        assert np.abs(np.gradient(d[:, value], dt) - d[:, rate])[1:-1].max() < 1e-5 * scale
-        if acc is not None:
-            assert (np.abs(np.gradient(d[:, rate], dt) - d[:, acc])[1:-1].max()
-                    < 1e-5 * np.abs(d[:, acc]).max())
-    assert d[0, kernels.DRIVE_SURGE] == 0.0 and d[0, kernels.DRIVE_SURGE_RATE] == 0.0
+    for k in range(3):
+        for order in (0, 1):
+            scale = np.abs(d[:, k, order + 1]).max()
+            slope = np.gradient(d[:, k, order], dt)
+            assert np.abs(slope - d[:, k, order + 1])[1:-1].max() < 1e-5 * scale
+    assert np.all(d[0] == 0.0)
     late = t >= 10.0
-    np.testing.assert_array_equal(d[late], motion.drive(t[late]))
+    np.testing.assert_array_equal(d[late], motion.states(t[late]))
 
 
 def test_ramp_builds_up_the_waves_but_not_the_current():

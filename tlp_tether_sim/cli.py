@@ -229,6 +229,61 @@ def cmd_simulate(args: argparse.Namespace) -> int:
     return code
 
 
+#: Steps of a layout run per compiled call (the tendons' records are gathered between calls).
+LAYOUT_BLOCK = 5000
+
+
+def cmd_layout(args: argparse.Namespace) -> int:
+    from .model.layout import Layout
+    from .model.tendon_set import SUMMARY_COLUMNS, TendonSet
+    from .model.stepper import COLUMN
+    from .writers import write_records, write_table
+
+    layout = Layout.load(args.file, _model_changes(args))
+    if args.out is not None:
+        for name in ("summary",) + tuple(f"tendon_{n}" for n in layout.names):
+            output_file(args.out / f"{name}.csv", args.overwrite)
+    tendons = TendonSet(layout)
+    steps = int(round(args.duration / layout.base.time_step))
+    blocks, code = [], 0
+    try:
+        for start in range(0, steps, LAYOUT_BLOCK):
+            blocks.append(tendons.advance(min(LAYOUT_BLOCK, steps - start)))
+    except SimulationError as err:
+        print(f"error: {err}", file=sys.stderr)
+        code = 3
+    if not blocks:
+        return code
+    records = {n: np.vstack([b.tendons[n] for b in blocks]) for n in layout.names}
+    summary = np.vstack([b.summary for b in blocks])
+    print(f"{layout.name}: {len(layout.tendons)} tendons, {summary[-1, 0]:.6g} s "
+          f"({layout.base.top_boundary} top)")
+    print(f"{'tendon':<14}{'x [m]':>8}{'y [m]':>8}{'min T [kN]':>12}{'max T [kN]':>12}"
+          f"{'max util':>10}")
+    for t in layout.tendons:
+        r = records[t.name]
+        tension = r[:, COLUMN["tension"]]
+        print(f"{t.name:<14}{t.x:8.3g}{t.y:8.3g}{tension.min() / 1e3:12.1f}"
+              f"{tension.max() / 1e3:12.1f}{r[:, COLUMN['utilisation']].max():10.3f}")
+    top = int(summary[:, 2].argmax())
+    low = int(summary[:, 3].argmin())
+    print(f"most loaded: {layout.names[int(summary[top, 1])]}, utilisation "
+          f"{summary[top, 2]:.3f} at {summary[top, 0]:.6g} s; least tension "
+          f"{summary[low, 3] / 1e3:.1f} kN ({layout.names[int(summary[low, 4])]}, "
+          f"{summary[low, 0]:.6g} s)")
+    if args.out is not None:
+        for t in layout.tendons:
+            write_records(args.out / f"tendon_{t.name}.csv", records[t.name], t.params,
+                          extra={"layout": str(args.file), "tendon": t.name, "x_m": t.x,
+                                 "y_m": t.y})
+        rows = [[r[0], layout.names[int(r[1])], r[2], r[3], layout.names[int(r[4])]]
+                for r in summary]
+        write_table(args.out / "summary.csv", SUMMARY_COLUMNS, rows, layout.base,
+                    layout=str(args.file), tendons=list(layout.names))
+        print(f"wrote {args.out}/summary.csv and {len(layout.tendons)} tendon_<name>.csv")
+    return code
+
+
 def cmd_plot(args: argparse.Namespace) -> int:
     from .analysis.plots import plot_run
     from .analysis.records import read_run
@@ -465,6 +520,17 @@ def build_parser() -> argparse.ArgumentParser:
                        type=_number(float, low=lp.low, high=lp.high), default=lp.default,
                        help=f"{lp.description} [{lp.unit}], in [{lp.low:g}, {lp.high:g}]")
     p.set_defaults(func=cmd_simulate)
+
+    p = sub.add_parser("layout", help="every tendon of a platform's layout together, offline")
+    p.add_argument("file", nargs="?", default="mit_nrel_tlp_layout.yaml",
+                   help="layout YAML (a path or a file in config/; default: the MIT/NREL TLP's)")
+    p.add_argument("--set", action="append", metavar="NAME=VALUE",
+                   help="override a parameter of the layout's base, SI units (repeatable)")
+    p.add_argument("--nodes", type=COUNT, help="shorthand for --set nodes=N")
+    p.add_argument("--duration", type=POSITIVE, required=True, help="simulated time [s], > 0")
+    p.add_argument("--out", type=Path, help="folder for summary.csv and tendon_<name>.csv")
+    p.add_argument("--overwrite", action="store_true", help="replace existing CSV files")
+    p.set_defaults(func=cmd_layout)
 
     p = sub.add_parser("assess", help="design assessments: storm extremes, fatigue life")
     assess = p.add_subparsers(dest="assessment", required=True)

@@ -632,51 +632,95 @@ def stresses_now(tether: Tether, scratch: Scratch, q: np.ndarray) -> None:
     check_and_profile(tether, scratch, q, scratch.top[_PITCH])
 
 
+@njit(cache=True)
+def _record_step(tether: Tether, sea: Sea, scratch: Scratch, q: np.ndarray, drive: np.ndarray,
+                 t_end: float, row: np.ndarray, envelope: np.ndarray) -> None:
+    """One row of the record columns after a step that left its stresses in
+    ``scratch.profile`` (the utilisation empty, effective tensions as axial stresses [Pa]),
+    and the envelope (3, N + 1) of the least and largest axial and largest total stress."""
+    n = tether.n
+    prof = scratch.profile
+    amax = 0.0
+    for i in range(n + 1):
+        if abs(prof[0, i]) > abs(amax):
+            amax = prof[0, i]
+    row[0] = t_end
+    row[1] = q[2 * n - 2]
+    row[2] = q[2 * n - 1]
+    row[3] = amax
+    row[4] = prof[1].max()
+    row[5] = prof[2].max()
+    row[6] = top_tension(tether, scratch, q, drive[DRIVE_TENSION])
+    row[7] = elevation_after_step(sea, scratch)
+    low, high = prof[0, 0], prof[0, 0]
+    for i in range(n + 1):
+        a = prof[0, i]
+        low, high = min(low, a), max(high, a)
+        envelope[0, i] = min(envelope[0, i], a)
+        envelope[1, i] = max(envelope[1, i], a)
+        envelope[2, i] = max(envelope[2, i], prof[2, i])
+    row[9] = low
+    row[10] = high
+    row[11], row[12], row[13] = flex_joint_state(tether, q, drive[DRIVE_PITCH])
+    row[14], row[15] = platform_force(tether, scratch, q, drive[DRIVE_TENSION])
+
+
 @njit(cache=True, nogil=True)  # without the GIL: a writer thread formats the last block meanwhile
 def run_steps(tether: Tether, sea: Sea, scheme: Scheme, scratch: Scratch, drive: np.ndarray,
               q: np.ndarray, qd: np.ndarray, qdd: np.ndarray, t0: float, record: np.ndarray,
               totals: np.ndarray, envelope: np.ndarray) -> tuple[int, int, int]:
     """Run len(drive) steps, writing one row of the record columns per step into ``record``
-    (the utilisation column empty, the effective tensions as axial stresses [Pa]: the caller
-    scales them), and, when ``totals`` has rows, the total stress at every node (S, N + 1)
-    into it; ``envelope`` (3, N + 1) keeps the least and largest axial stress and the largest
-    total stress at every node.
+    (:func:`_record_step`), and, when ``totals`` has rows, the total stress at every node
+    (S, N + 1) into it; ``envelope`` (3, N + 1) keeps the least and largest axial stress and
+    the largest total stress at every node.
 
     Returns (steps done, total Newton iterations, code of the failing step or 0).
     """
-    n = tether.n
     iters = 0
-    prof = scratch.profile
     for s in range(drive.shape[0]):
         t = t0 + s * scheme.dt
         code = gen_alpha_step(tether, sea, scheme, scratch, q, qd, qdd, t, drive[s])
         if code < 0:
             return s, iters, code
         iters += code  # the step left the stresses in scratch.profile
-        amax = 0.0
-        for i in range(n + 1):
-            if abs(prof[0, i]) > abs(amax):
-                amax = prof[0, i]
-        row = record[s]
-        row[0] = t + scheme.dt
-        row[1] = q[2 * n - 2]
-        row[2] = q[2 * n - 1]
-        row[3] = amax
-        row[4] = prof[1].max()
-        row[5] = prof[2].max()
         if totals.shape[0] > 0:
-            totals[s, :] = prof[2]
-        row[6] = top_tension(tether, scratch, q, drive[s, DRIVE_TENSION])
-        row[7] = elevation_after_step(sea, scratch)
-        low, high = prof[0, 0], prof[0, 0]
-        for i in range(n + 1):
-            a = prof[0, i]
-            low, high = min(low, a), max(high, a)
-            envelope[0, i] = min(envelope[0, i], a)
-            envelope[1, i] = max(envelope[1, i], a)
-            envelope[2, i] = max(envelope[2, i], prof[2, i])
-        row[9] = low
-        row[10] = high
-        row[11], row[12], row[13] = flex_joint_state(tether, q, drive[s, DRIVE_PITCH])
-        row[14], row[15] = platform_force(tether, scratch, q, drive[s, DRIVE_TENSION])
+            totals[s, :] = scratch.profile[2]
+        _record_step(tether, sea, scratch, q, drive[s], t + scheme.dt, record[s], envelope)
     return drive.shape[0], iters, 0
+
+
+class Unit(NamedTuple):
+    """One tendon of a set, everything :func:`run_set_steps` steps it with."""
+
+    tether: Tether
+    sea: Sea
+    scratch: Scratch
+    q: np.ndarray         # (2N,) [m]
+    qd: np.ndarray        # (2N,) [m/s]
+    qdd: np.ndarray       # (2N,) [m/s^2]
+    envelope: np.ndarray  # (3, N + 1) [Pa]
+
+
+@njit(cache=True, nogil=True)
+def run_set_steps(units, scheme: Scheme, drives, t0: float, records,
+                  iterations: np.ndarray) -> tuple[int, int, int]:
+    """:func:`run_steps` for several tendons in one call, each step of every tendon before
+    the next step (one clock). ``units``, ``drives`` (S, DRIVE_COLUMNS) and ``records`` are
+    typed lists with one item per tendon (one compiled kernel for any number of tendons);
+    ``iterations`` (T,) gets each tendon's Newton iterations.
+
+    Returns (steps done by every tendon, code of the failing step or 0, index of the failing
+    tendon or -1); the tendons before it have done one step more.
+    """
+    for s in range(drives[0].shape[0]):
+        t = t0 + s * scheme.dt
+        for i in range(len(units)):
+            u = units[i]
+            code = gen_alpha_step(u.tether, u.sea, scheme, u.scratch, u.q, u.qd, u.qdd, t,
+                                  drives[i][s])
+            if code < 0:
+                return s, code, i
+            iterations[i] += code
+            _record_step(u.tether, u.sea, u.scratch, u.q, drives[i][s], t + scheme.dt,
+                         records[i][s], u.envelope)
+    return drives[0].shape[0], 0, -1

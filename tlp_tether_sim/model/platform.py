@@ -82,14 +82,21 @@ class HarmonicMotion:
                 phase[i] = math.remainder(arg - w_new * time, 2.0 * math.pi)
         return HarmonicMotion(self.amplitude, self.frequency, tuple(phase))
 
+    def states(self, times: np.ndarray) -> np.ndarray:
+        """(value, rate, acceleration) of surge, heave, pitch at ``times`` (S,) [s], shape
+        (S, 3, 3) (step, degree of freedom, derivative)."""
+        t = np.atleast_1d(np.asarray(times, dtype=float))
+        out = np.zeros((t.size, 3, 3))
+        for k, (a, w, ph) in enumerate(zip(self.amplitude, self.frequency, self.phase)):
+            arg = w * t + ph
+            out[:, k, 0] = a * np.sin(arg)
+            out[:, k, 1] = a * w * np.cos(arg)
+            out[:, k, 2] = -a * w * w * np.sin(arg)
+        return out
+
     def drive(self, times: np.ndarray) -> np.ndarray:
         """Drive rows at ``times`` (S,) [s], shape (S, DRIVE_COLUMNS); the tension column 0."""
-        t = np.atleast_1d(np.asarray(times, dtype=float))
-        out = np.zeros((t.size, DRIVE_COLUMNS))
-        for dof, a, w, ph in zip(DEGREES_OF_FREEDOM, self.amplitude, self.frequency, self.phase):
-            arg = w * t + ph
-            _fill(out, dof, a * np.sin(arg), a * w * np.cos(arg), -a * w * w * np.sin(arg))
-        return out
+        return drive_rows(self.states(times))
 
 
 @dataclass(frozen=True)
@@ -187,20 +194,22 @@ class RaoMotion:
         resp = np.vstack([amplitude * table.at(d, omega) for d in DEGREES_OF_FREEDOM])
         return cls(np.asarray(omega, float), np.asarray(phase, float), resp)
 
-    def drive(self, times: np.ndarray) -> np.ndarray:
-        """Drive rows at ``times`` (S,) [s], shape (S, DRIVE_COLUMNS).
+    def states(self, times: np.ndarray) -> np.ndarray:
+        """(value, rate, acceleration) of surge, heave, pitch at ``times`` (S,) [s], shape
+        (S, 3, 3).
 
         Compiled; on evenly spaced times the phases advance by a rotation (one cosine and
         sine per component every ``_RESYNC`` steps), so a long run costs ~1 us a step.
         """
         t = np.ascontiguousarray(np.atleast_1d(np.asarray(times, dtype=float)))
-        out = np.zeros((t.size, DRIVE_COLUMNS))
         sums = np.zeros((t.size, 3, 3))  # (step, dof, value/rate/acceleration)
         _response_sums(t, self.omega, self.phase, np.ascontiguousarray(self.response.real),
                        np.ascontiguousarray(self.response.imag), sums)
-        for k, dof in enumerate(DEGREES_OF_FREEDOM):
-            _fill(out, dof, sums[:, k, 0], sums[:, k, 1], sums[:, k, 2])
-        return out
+        return sums
+
+    def drive(self, times: np.ndarray) -> np.ndarray:
+        """Drive rows at ``times`` (S,) [s], shape (S, DRIVE_COLUMNS)."""
+        return drive_rows(self.states(times))
 
 
 _RESYNC = 1000  # steps between direct evaluations of the phases
@@ -244,26 +253,43 @@ def _response_sums(t: np.ndarray, omega: np.ndarray, phase: np.ndarray, re: np.n
             out[j, k, 0], out[j, k, 1], out[j, k, 2] = v, r, a
 
 
-def ramped(drive: np.ndarray, times: np.ndarray, ramp: float) -> np.ndarray:
-    """``drive`` (S, DRIVE_COLUMNS) at ``times`` (S,) [s] times the build-up factor r(t) of
+def ramped(states: np.ndarray, times: np.ndarray, ramp: float) -> np.ndarray:
+    """``states`` (S, 3, 3) at ``times`` (S,) [s] times the build-up factor r(t) of
     :func:`~.kernels.ramp_factor`, the rates and accelerations by the product rule
     (r x)' = r x' + r' x, (r x)'' = r x'' + 2 r' x' + r'' x; unchanged from t = ``ramp`` on."""
     t = np.asarray(times, dtype=float)
     if ramp <= 0.0 or not np.any(t < ramp):
-        return drive
+        return states
     early = t < ramp
     x = np.clip(t[early], 0.0, ramp) / ramp
-    r = x**3 * (10.0 + x * (6.0 * x - 15.0))
-    r1 = 30.0 * x**2 * (1.0 - x) ** 2 / ramp
-    r2 = 60.0 * x * (1.0 - x) * (1.0 - 2.0 * x) / ramp**2
-    out = drive.copy()
-    for dof in DEGREES_OF_FREEDOM:
-        col_value, col_rate, col_acc = _COLUMNS[dof]
-        x, v = drive[early, col_value], drive[early, col_rate]
-        out[early, col_value] = r * x
-        out[early, col_rate] = r * v + r1 * x
-        if col_acc is not None:
-            out[early, col_acc] = r * drive[early, col_acc] + 2.0 * r1 * v + r2 * x
+    r = (x**3 * (10.0 + x * (6.0 * x - 15.0)))[:, None]
+    r1 = (30.0 * x**2 * (1.0 - x) ** 2 / ramp)[:, None]
+    r2 = (60.0 * x * (1.0 - x) * (1.0 - 2.0 * x) / ramp**2)[:, None]
+    out = states.copy()
+    value, rate, acc = states[early, :, 0], states[early, :, 1], states[early, :, 2]
+    out[early, :, 0] = r * value
+    out[early, :, 1] = r * rate + r1 * value
+    out[early, :, 2] = r * acc + 2.0 * r1 * rate + r2 * value
+    return out
+
+
+def drive_rows(states: np.ndarray) -> np.ndarray:
+    """Drive rows (S, DRIVE_COLUMNS) of the connector from its ``states`` (S, 3, 3); the
+    tension column 0 (the pitch acceleration has no column: the kernels need none)."""
+    out = np.zeros((states.shape[0], DRIVE_COLUMNS))
+    for k, dof in enumerate(DEGREES_OF_FREEDOM):
+        _fill(out, dof, states[:, k, 0], states[:, k, 1], states[:, k, 2])
+    return out
+
+
+def connector_states(states: np.ndarray, x: float, z: float) -> np.ndarray:
+    """The platform's ``states`` (S, 3, 3) at its reference point moved to a connector at
+    (x, z) from it [m], to first order in the pitch theta: surge + z theta, heave - x theta,
+    the same pitch (a rotation about y that tips +z towards +x); rates and accelerations
+    likewise."""
+    out = states.copy()
+    out[:, 0, :] += z * states[:, 2, :]
+    out[:, 1, :] -= x * states[:, 2, :]
     return out
 
 

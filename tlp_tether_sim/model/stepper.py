@@ -26,7 +26,7 @@ compiled speed (:meth:`Stepper.advance`).
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -35,7 +35,7 @@ from .beam import Beam
 from .current import current_velocities
 from .kernels import DRIVE_COLUMNS, DRIVE_TENSION, Scheme, Tether
 from .parameters import SPEC_BY_NAME, ParameterError, TetherParameters
-from .platform import DEGREES_OF_FREEDOM, HarmonicMotion, motion_source, ramped
+from .platform import DEGREES_OF_FREEDOM, HarmonicMotion, drive_rows, motion_source, ramped
 from .statics import static_equilibrium
 from .waves import WaveField, elevation_at
 
@@ -142,6 +142,10 @@ class Stepper:
     ----------
     params : TetherParameters
         Model, sea state and numerics; ``params.tension`` is the initial end tension [N].
+    wave_offset : float
+        Position of the tendon along the wave direction [m] (a tendon of a layout): every
+        component's phase advanced by k x, so the tendon, its elevation record and its own
+        motion source see the sea there (the long-crested sea travels towards +x).
 
     Attributes
     ----------
@@ -155,7 +159,10 @@ class Stepper:
         Simulated time [s].
     """
 
-    def __init__(self, params: TetherParameters) -> None:
+    def __init__(self, params: TetherParameters, *, wave_offset: float = 0.0) -> None:
+        if not math.isfinite(wave_offset):
+            raise ValueError(f"wave_offset = {wave_offset!r} is not finite [m]")
+        self.wave_offset = float(wave_offset)
         self.params = params
         self.beam = Beam.from_parameters(params)
         am, af, beta, gamma = generalized_alpha_coefficients(params.rho_infinity)
@@ -169,7 +176,8 @@ class Stepper:
         """True when the top follows the platform (``top_boundary: motion``)."""
         return self.params.top_boundary == "motion"
 
-    def reset(self, seed: int | None = None, *, tension: float | None = None) -> None:
+    def reset(self, seed: int | None = None, *, tension: float | None = None,
+              motion: np.ndarray | None = None) -> None:
         """Restart at t = 0 from the initial state (under ``params.tension``).
 
         Parameters
@@ -179,6 +187,8 @@ class Stepper:
         tension : float, optional
             Start from the equilibrium under this end tension instead [N] (a tension law
             whose first value is not ``params.tension`` starts without a step).
+        motion : ndarray, shape (DRIVE_COLUMNS,), optional
+            ``motion``: the connector's drive row at t = 0 (default: the own motion source's).
         """
         p = self.params
         if seed is not None and seed != p.wave_seed:
@@ -206,7 +216,9 @@ class Stepper:
         self._drive = np.zeros(DRIVE_COLUMNS)
         self._drive[DRIVE_TENSION] = self.tension
         if self.motion:
-            if self._motion is not None:
+            if motion is not None:
+                self._drive[:] = motion
+            elif self._motion is not None:
                 self._drive[:] = self.motion_drive([0.0])[0]
             self._drive[DRIVE_TENSION] = 0.0
             # a connector away from neutral at t = 0: the quasi-static shape of a taut rod, the
@@ -264,13 +276,10 @@ class Stepper:
 
     def _make_waves(self) -> None:
         p = self.params
-        common = dict(depth=p.water_depth, components=p.wave_components,
-                      energy_fraction=p.wave_energy_fraction, seed=p.wave_seed, gravity=p.gravity)
-        if p.spectrum == "jonswap":
-            self.waves = WaveField.jonswap(p.significant_wave_height, p.peak_period,
-                                           peak_enhancement=p.peak_enhancement, **common)
-        else:
-            self.waves = WaveField.pierson_moskowitz(p.significant_wave_height, **common)
+        self.waves = WaveField.from_parameters(p)
+        if self.wave_offset:
+            self.waves = replace(self.waves, phase=self.waves.phase
+                                 + self.waves.k * self.wave_offset)
         hor, ver = self.waves.depth_factors(self.beam.wet_height)
         dry = self.beam.wet_length <= 0.0
         hor[dry] = 0.0
@@ -335,7 +344,7 @@ class Stepper:
         (S, DRIVE_COLUMNS) (``harmonic`` and ``rao``; ``topic`` needs the rows given)."""
         if self._motion is None:
             raise ValueError("motion_source 'topic': give the platform motion (motion=...)")
-        return ramped(self._motion.drive(times), times, self.params.ramp_time)
+        return drive_rows(ramped(self._motion.states(times), times, self.params.ramp_time))
 
     def _drive_rows(self, tensions, steps: int | None, motion: np.ndarray | None) -> np.ndarray:
         """The drive array of an :meth:`advance` call."""
@@ -417,6 +426,21 @@ class Stepper:
         done, iters, code = kernels.run_steps(
             self._tether, self._sea, self._scheme, self._scratch, drive, self.q, self.qd,
             self.qdd, self.time, record, totals, self._envelope)
+        self._settle(record, drive, done, iters, code)
+        return record
+
+    def _unit(self) -> kernels.Unit:
+        """What a compiled block of a tendon set steps this tendon with."""
+        return kernels.Unit(self._tether, self._sea, self._scratch, self.q, self.qd, self.qdd,
+                            self._envelope)
+
+    def _settle(self, record: Records, drive: np.ndarray, done: int, iters: int,
+                code: int) -> None:
+        """After a compiled block that did ``done`` rows of ``drive``: finish the rows (the
+        utilisation, the effective tensions from the kernel's axial stresses), advance the
+        clock and counters, check the energy; raise :class:`SimulationError` (the rows before
+        in ``error.records``) if the block stopped on ``code`` < 0."""
+        p = self.params
         rows = record[:done].view(np.ndarray)
         rows[:, COLUMN["utilisation"]] = rows[:, COLUMN["max_total_stress"]] / p.allowable_stress
         rows[:, COLUMN["min_effective_tension"]] *= p.area  # the kernel wrote axial stresses
@@ -435,7 +459,6 @@ class Stepper:
             err = SimulationError(f"{self.message} at t = {self.time:.6g} s")
             err.records = record[:done]
             raise err
-        return record
 
     def step(self, tension: float | None = None, *, motion: np.ndarray | None = None) -> None:
         """Advance one time step with end tension ``tension`` [N] (default: the last one), or

@@ -243,6 +243,16 @@ class WaveField:
     seed: int
 
     @classmethod
+    def from_parameters(cls, p: "TetherParameters") -> "WaveField":
+        """The sea of ``p`` (its spectrum, H_s, T_p, gamma, components, seed, depth)."""
+        common = dict(depth=p.water_depth, components=p.wave_components,
+                      energy_fraction=p.wave_energy_fraction, seed=p.wave_seed, gravity=p.gravity)
+        if p.spectrum == "jonswap":
+            return cls.jonswap(p.significant_wave_height, p.peak_period,
+                               peak_enhancement=p.peak_enhancement, **common)
+        return cls.pierson_moskowitz(p.significant_wave_height, **common)
+
+    @classmethod
     def pierson_moskowitz(cls, significant_wave_height: float, *, depth: float,
                           components: int = 100,
                           energy_fraction: float = 0.999, seed: int = 1,

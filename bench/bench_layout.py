@@ -1,0 +1,66 @@
+"""Cost of a whole layout of tendons against its count, and against the tendons stepped alone.
+
+    python bench/bench_layout.py [--duration 200] [--nodes 50] [--hs 15]
+
+For 1, 4, 8 and 16 tendons of the tlp_tendon preset (the MIT/NREL TLP's spokes, 27 m from the
+centre; 16 = four per spoke) under the platform's RAO motion in a JONSWAP sea (Hs as given,
+Tp = 10 s): the real-time factor of :class:`~tlp_tether_sim.model.tendon_set.TendonSet` (one
+compiled call per block, all tendons), its cost per tendon-step, and, in the same run, the same
+tendons as separate :class:`~tlp_tether_sim.model.Stepper` runs (the sum of their costs: what
+the set would cost with no overhead). Not a test: read the ratios of one run.
+"""
+
+from __future__ import annotations
+
+import argparse
+import time
+
+from tlp_tether_sim.model import Stepper
+from tlp_tether_sim.model.layout import Layout, Tendon
+from tlp_tether_sim.model.tendon_set import TendonSet
+
+SPOKES = ((27.0, 0.0, "bow"), (0.0, 27.0, "port"), (-27.0, 0.0, "stern"), (0.0, -27.0, "stbd"))
+
+
+def layout(count: int, changes: dict) -> Layout:
+    """``count`` tendons of tlp_tendon spread over the four spokes."""
+    base = Layout.load("mit_nrel_tlp_layout.yaml", changes).base
+    tendons = tuple(Tendon(f"{SPOKES[i % 4][2]}_{i // 4 + 1}", SPOKES[i % 4][0],
+                           SPOKES[i % 4][1], base) for i in range(count))
+    return Layout(f"{count} tendons", "", base, tendons)
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__,
+                                     formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--duration", type=float, default=200.0, help="simulated seconds [s]")
+    parser.add_argument("--nodes", type=int, default=50)
+    parser.add_argument("--hs", type=float, default=15.0, help="significant wave height [m]")
+    args = parser.parse_args()
+    changes = {"nodes": args.nodes, "significant_wave_height": args.hs}
+    TendonSet(layout(1, changes)).advance(5)  # load the compiled kernels
+    print(f"tlp_tendon layout, N = {args.nodes}, Hs = {args.hs:g} m, RAO motion, "
+          f"{args.duration:g} s")
+    print(f"{'tendons':>8}{'set RTF':>10}{'us/step':>10}{'us/tendon-step':>16}"
+          f"{'alone RTF':>11}{'set / alone':>13}")
+    for count in (1, 4, 8, 16):
+        lay = layout(count, changes)
+        steps = int(round(args.duration / lay.base.time_step))
+        tendons = TendonSet(lay)
+        t0 = time.perf_counter()
+        tendons.advance(steps)
+        wall = time.perf_counter() - t0
+        drives = TendonSet(lay).drives(steps)
+        alone = 0.0
+        for tendon, drive in zip(lay.tendons, drives):
+            s = Stepper(tendon.params, wave_offset=tendon.x)
+            t0 = time.perf_counter()
+            s.advance(motion=drive[:, 1:])
+            alone += time.perf_counter() - t0
+        us = wall / steps * 1e6
+        print(f"{count:8d}{args.duration / wall:10.0f}{us:10.1f}{us / count:16.2f}"
+              f"{args.duration / alone:11.0f}{alone / wall:13.2f}", flush=True)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,172 @@
+"""The whole TLP: a layout of tendons at their own places in the sea, stepped together."""
+
+import math
+
+import numpy as np
+import pytest
+
+from tlp_tether_sim.model import ParameterError, Stepper, WaveField, load_preset
+from tlp_tether_sim.model.layout import Layout
+from tlp_tether_sim.model.platform import HarmonicMotion, connector_states
+from tlp_tether_sim.model.tendon_set import TendonSet
+
+
+def write(tmp_path, text: str):
+    path = tmp_path / "layout.yaml"
+    path.write_text(text, encoding="utf-8")
+    return path
+
+
+@pytest.mark.parametrize("tendons, message", [
+    ("[{name: a, x: 1.0, y: 0.0}, {name: a, x: 2.0, y: 0.0}]", "duplicate name 'a'"),
+    ("[{name: a, x: 1.0, y: 0.0, overrides: {lenght: 200.0}}]", "unknown override(s) lenght"),
+    ("[{name: a, x: 1.0, y: 0.0, overrides: {wave_seed: 3}}]", "wave_seed cannot differ"),
+    ("[{name: a, x: 1.0, y: 0.0, overrides: {time_step: 0.01}}]", "time_step cannot differ"),
+    ("[{name: a, x: .nan, y: 0.0}]", "x = nan is outside"),
+    ("[{name: a, x: 1.0, y: 900.0}]", "y = 900.0 is outside [-500, 500] m"),
+    ("[{name: a, x: one, y: 0.0}]", "x must be a number [m], got 'one'"),
+    ("[{name: a, y: 0.0}]", "x must be a number [m], got None"),
+    ("[{name: Bow-1, x: 1.0, y: 0.0}]", "name must match"),
+    ("[{name: a, x: 1.0, y: 0.0, z: 3.0}]", "unknown key(s) z"),
+    ("[{name: a, x: 1.0, y: 0.0, overrides: {tension: -1.0}}]", "tendon 1 ('a'): "),
+    ("[]", "'tendons' must be a non-empty list"),
+])
+def test_layout_errors_name_the_tendon_and_the_problem(tmp_path, tendons, message):
+    path = write(tmp_path, f"base: tether\ntendons: {tendons}\n")
+    with pytest.raises(ParameterError) as err:
+        Layout.load(path)
+    assert message in str(err.value) and str(path) in str(err.value)
+
+
+def test_unknown_layout_key_and_base_are_refused(tmp_path):
+    with pytest.raises(ParameterError, match="unknown key.*tendon_list"):
+        Layout.load(write(tmp_path, "tendon_list: []\n"))
+    with pytest.raises(ParameterError, match="base 'no_such_preset'"):
+        Layout.load(write(tmp_path, "base: no_such_preset\ntendons: [{name: a, x: 0, y: 0}]\n"))
+
+
+def test_the_shipped_layout_is_the_benchmark_platforms():
+    layout = Layout.load("mit_nrel_tlp_layout.yaml")
+    assert len(layout.tendons) == 8 and len(set(layout.names)) == 8
+    radius = {round(math.hypot(t.x, t.y), 9) for t in layout.tendons}
+    assert radius == {27.0}  # MAP: fairleads 27 m from the centre
+    assert sorted({(t.x, t.y) for t in layout.tendons}) == [
+        (-27.0, 0.0), (0.0, -27.0), (0.0, 27.0), (27.0, 0.0)]  # two tendons per spoke
+    assert layout.base.rao_file == "mit_nrel_tlp_rao_origin.yaml"
+    assert all(t.connector_height == pytest.approx(-55.0) for t in layout.tendons)
+
+
+def test_an_override_changes_one_tendon_only(tmp_path):
+    two = Layout.load(fore_and_aft(tmp_path))
+    assert two.tendons[0].params.nodes == 30 and two.tendons[1].params.nodes == 120
+    assert two.tendons[0].params.replace(nodes=120) == two.tendons[1].params
+
+
+def fore_and_aft(tmp_path):
+    """A layout of two tlp_tendon tendons, at x = +27 m (30 nodes) and -27 m."""
+    path = tmp_path / "two.yaml"
+    path.write_text("base: tlp_tendon\nplatform_rao: mit_nrel_tlp_rao_origin.yaml\ntendons:\n"
+                    "  - {name: a, x: 27.0, y: 0.0, overrides: {nodes: 30}}\n"
+                    "  - {name: b, x: -27.0, y: 0.0}\n", encoding="utf-8")
+    return path
+
+
+def test_connector_follows_the_rigid_platform():
+    motion = HarmonicMotion((1.5, 0.2, 0.01), (0.3, 0.5, 0.7), (0.0, 1.0, 2.0))
+    t = np.linspace(0.0, 20.0, 11)
+    states = motion.states(t)
+    c = connector_states(states, 27.0, -55.0)
+    theta = states[:, 2, :]
+    np.testing.assert_allclose(c[:, 0, :], states[:, 0, :] - 55.0 * theta, rtol=0, atol=1e-15)
+    np.testing.assert_allclose(c[:, 1, :], states[:, 1, :] - 27.0 * theta, rtol=0, atol=1e-15)
+    np.testing.assert_array_equal(c[:, 2, :], theta)
+
+
+def test_a_tendon_sees_the_sea_at_its_own_x():
+    p = load_preset("tlp_tendon", nodes=12)
+    x = 27.0
+    rec = Stepper(p, wave_offset=x).advance(steps=1500)
+    sea = WaveField.from_parameters(p)
+    t = rec.time
+    from tlp_tether_sim.model import kernels
+    ramp = np.array([kernels.ramp_factor(v, p.ramp_time) for v in t])
+    # a long-crested sea towards +x: a cos(omega t - k x - phi)
+    expected = ramp * (sea.amplitude * np.cos(np.outer(t, sea.omega) - sea.k * x
+                                               - sea.phase)).sum(axis=1)
+    np.testing.assert_allclose(rec.wave_elevation, expected, rtol=0, atol=1e-9)
+
+
+def small_layout(nodes: int = 12):
+    return Layout.load("mit_nrel_tlp_layout.yaml", {"nodes": nodes})
+
+
+def test_every_tendon_of_a_set_equals_the_tendon_alone_under_the_same_top_and_sea():
+    layout = small_layout()
+    steps = 600
+    together = TendonSet(layout)
+    drives = together.drives(steps)
+    records = together.advance(steps)
+    for tendon, drive in zip(layout.tendons, drives):
+        alone = Stepper(tendon.params, wave_offset=tendon.x)
+        alone.reset(motion=together.drives_at(np.zeros(1))[layout.tendons.index(tendon)][0])
+        rec = alone.advance(motion=drive[:, 1:])
+        np.testing.assert_array_equal(records.tendons[tendon.name], rec)
+    # the force-driven paper tether: one tendon of a layout is the single simulator
+    p = load_preset("tether", nodes=14, significant_wave_height=8.0)
+    one = TendonSet(Layout.single(p)).advance(500).tendons["tendon"]
+    np.testing.assert_array_equal(one, Stepper(p).advance(p.tension, steps=500))
+
+
+def test_tendons_at_the_same_x_respond_alike_and_the_summary_finds_the_most_loaded():
+    result = TendonSet(small_layout()).advance(1500)
+    t = result.tendons
+    np.testing.assert_array_equal(t["port_1"], t["starboard_2"])  # both at x = 0
+    np.testing.assert_array_equal(t["bow_1"], t["bow_2"])
+    assert np.abs(t["bow_1"].tension - t["stern_1"].tension).max() > 1e5  # x matters
+    util = np.stack([r.utilisation for r in t.values()])
+    tension = np.stack([r.tension for r in t.values()])
+    np.testing.assert_array_equal(result.summary[:, 1], util.argmax(axis=0))
+    np.testing.assert_array_equal(result.summary[:, 2], util.max(axis=0))
+    np.testing.assert_array_equal(result.summary[:, 3], tension.min(axis=0))
+
+
+def test_pitch_heaves_fore_and_aft_tendons_in_opposite_directions(tmp_path):
+    # calm sea, a slow pitch of the platform: the bow connector heaves by -x theta, the stern by
+    # +x theta, so their tension changes are equal and opposite (EA/L times it, quasi-static);
+    # both connectors surge alike (z theta), whose second-order set-down is the same for both
+    amplitude, omega, x = 0.002, 2 * math.pi / 60.0, 27.0
+    base = dict(significant_wave_height=0.0, motion_source="harmonic", current_speed=0.0,
+                pitch_amplitude=amplitude, pitch_frequency=omega, ramp_time=0.0)
+    layout = Layout.load(fore_and_aft(tmp_path), {**base, "nodes": 20})
+    layout = Layout(layout.name, "", layout.base, tuple(
+        type(t)(t.name, t.x, t.y, layout.base) for t in layout.tendons))  # both at 20 nodes
+    result = TendonSet(layout).advance(1500)
+    p = layout.base
+    bow = result.tendons["a"].tension - p.tension
+    stern = result.tendons["b"].tension - p.tension
+    swing = np.abs(bow).max()
+    assert swing == pytest.approx(p.axial_stiffness / p.length * x * amplitude, rel=0.03)
+    assert np.abs(bow + stern).max() < 0.01 * swing
+    assert np.corrcoef(bow, stern)[0, 1] < -0.999
+
+
+def test_layout_command_runs_every_tendon_and_writes_their_records(tmp_path, capsys):
+    import csv
+
+    from tlp_tether_sim.cli import main
+    out = tmp_path / "run"
+    assert main(["layout", "--duration", "2", "--nodes", "10", "--out", str(out)]) == 0
+    text = capsys.readouterr().out
+    assert "8 tendons" in text and "most loaded:" in text and "stern_1" in text
+    rows = list(csv.reader(open(out / "summary.csv")))
+    assert rows[0] == ["time", "most_loaded", "max_utilisation", "min_tension",
+                       "least_tensioned"]
+    assert len(rows) == 101 and rows[-1][1] in Layout.load("mit_nrel_tlp_layout.yaml").names
+    bow = list(csv.reader(open(out / "tendon_bow_1.csv")))
+    assert len(bow) == 101 and (out / "tendon_bow_1.json").is_file()
+    # nothing is overwritten unless asked; a bad layout is refused with its reason
+    assert main(["layout", "--duration", "2", "--nodes", "10", "--out", str(out)]) == 2
+    assert "exists" in capsys.readouterr().err
+    bad = write(tmp_path, "base: tether\ntendons: [{name: a, x: 0, y: 0, overrides: {x: 1}}]\n")
+    assert main(["layout", str(bad), "--duration", "1"]) == 2
+    assert "unknown override(s) x" in capsys.readouterr().err

@@ -1,0 +1,163 @@
+"""A TLP's tendons: where each one is and how it differs from the others (a layout file).
+
+File format (``config/mit_nrel_tlp_layout.yaml``)::
+
+    name: mit_nrel_tlp
+    source: where the positions come from
+    base: tlp_tendon            # a preset or a parameter file: every tendon starts from it
+    platform_rao: file.yaml     # motion_source rao: the RAOs of the platform's reference point
+    tendons:
+      - {name: bow_1, x: 27.0, y: 0.0}
+      - {name: stern_1, x: -27.0, y: 0.0, overrides: {tension: 4.0e6}}
+
+Positions are horizontal, in the platform's frame at rest (REP-103: x along the waves, which
+are long-crested along x, y to port; y only names a tendon). ``overrides`` changes any of the
+tendon's own parameters (section, length, tension, node count, ...); what the whole layout shares
+cannot be overridden: the sea, the current, the site, the time step and the platform's motion.
+
+The platform's motion (surge, heave, pitch from ``motion_source``) is that of its reference
+point on the still-water level above the platform's centre (the point of the RAO table); each
+tendon's top connector is at (x, z_top), z_top = anchor_height + length - water_depth, and moves
+with the rigid platform (:func:`~.platform.connector_states`).
+"""
+
+from __future__ import annotations
+
+import math
+import re
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, Mapping
+
+from .parameters import SPEC_BY_NAME, ParameterError, TetherParameters
+from .presets import PRESETS, load_parameter_file, load_preset, read_mapping, resolve_config_file
+
+#: Parameters one layout shares: one sea, one site, one clock, one platform.
+SHARED = ("significant_wave_height", "spectrum", "peak_period", "peak_enhancement",
+          "wave_components", "wave_energy_fraction", "wave_seed", "current_speed",
+          "current_profile", "current_exponent", "current_table", "water_depth",
+          "fluid_density", "gravity", "time_step", "rho_infinity", "ramp_time", "top_boundary",
+          "motion_source", "rao_file", "surge_amplitude", "surge_frequency", "surge_phase",
+          "heave_amplitude", "heave_frequency", "heave_phase", "pitch_amplitude",
+          "pitch_frequency", "pitch_phase")
+#: A tendon's name: it names its ROS sub-namespace (``tendon_<name>``).
+NAME = re.compile(r"[a-z][a-z0-9_]{0,31}")
+#: Horizontal positions beyond this are no platform's [m].
+MAX_RADIUS = 500.0
+_KEYS = {"name", "source", "notes", "base", "platform_rao", "tendons"}
+_TENDON_KEYS = {"name", "x", "y", "overrides"}
+
+
+@dataclass(frozen=True)
+class Tendon:
+    """One tendon of a layout: its name, plan position [m] and its parameters."""
+
+    name: str
+    x: float
+    y: float
+    params: TetherParameters
+
+    @property
+    def connector_height(self) -> float:
+        """z of the top connector above the still-water level [m] (negative: below)."""
+        p = self.params
+        return p.anchor_height + p.length - p.water_depth
+
+
+@dataclass(frozen=True)
+class Layout:
+    """The tendons of one platform, sharing a sea, a clock and the platform's motion."""
+
+    name: str
+    source: str
+    base: TetherParameters
+    tendons: tuple[Tendon, ...]
+
+    @classmethod
+    def load(cls, path: str | Path, changes: Mapping[str, Any] | None = None) -> "Layout":
+        """Read and check a layout file (a path, or a file name in the config folder);
+        ``changes`` apply to the base before the tendons' overrides (``--set``).
+
+        Raises
+        ------
+        ParameterError
+            Naming the file, the tendon and what is wrong.
+        """
+        path = resolve_config_file(path)
+        where = f"layout {str(path)!r}"
+        data = read_mapping(path, where, "a mapping with a 'tendons' list")
+        unknown = sorted(set(data) - _KEYS)
+        if unknown:
+            raise ParameterError(f"{where}: unknown key(s) {', '.join(unknown)}; known: "
+                                 f"{', '.join(sorted(_KEYS))}")
+        base_name = data.get("base", "tlp_tendon")
+        base_changes = dict(changes or {})
+        if data.get("platform_rao"):
+            base_changes.setdefault("rao_file", str(data["platform_rao"]))
+        try:
+            base = (load_preset(base_name, **base_changes) if base_name in PRESETS
+                    else load_parameter_file(resolve_config_file(base_name), base_changes))
+        except (ParameterError, OSError) as e:
+            raise ParameterError(f"{where}: base {base_name!r}: {e}") from None
+        tendons = data.get("tendons")
+        if not isinstance(tendons, list) or not tendons:
+            raise ParameterError(f"{where}: 'tendons' must be a non-empty list of "
+                                 "{name, x, y[, overrides]}")
+        return cls(str(data.get("name", path.stem)), str(data.get("source", "")), base,
+                   tuple(_tendon(where, i, t, base, tendons) for i, t in enumerate(tendons)))
+
+    @classmethod
+    def single(cls, params: TetherParameters, x: float = 0.0, name: str = "tendon") -> "Layout":
+        """One tendon of ``params`` at (x, 0)."""
+        return cls(name, "", params, (Tendon(name, float(x), 0.0, params),))
+
+    @property
+    def names(self) -> tuple[str, ...]:
+        return tuple(t.name for t in self.tendons)
+
+
+def _tendon(where: str, index: int, entry: Any, base: TetherParameters,
+            entries: list) -> Tendon:
+    """Check one entry of the list; the others are there to find a duplicate name."""
+    if not isinstance(entry, dict):
+        raise ParameterError(f"{where}: tendon {index + 1} must be a mapping "
+                             "{name, x, y[, overrides]}, got " + repr(entry))
+    name = entry.get("name")
+    label = f"{where}: tendon {index + 1} ({name!r})"
+    unknown = sorted(set(entry) - _TENDON_KEYS)
+    if unknown:
+        raise ParameterError(f"{label}: unknown key(s) {', '.join(unknown)}; known: "
+                             f"{', '.join(sorted(_TENDON_KEYS))}")
+    if not isinstance(name, str) or not NAME.fullmatch(name):
+        raise ParameterError(f"{label}: name must match {NAME.pattern} (it names the ROS "
+                             "namespace tendon_<name>)")
+    if sum(1 for e in entries if isinstance(e, dict) and e.get("name") == name) > 1:
+        raise ParameterError(f"{label}: duplicate name {name!r}")
+    position = []
+    for axis in ("x", "y"):
+        value = entry.get(axis)
+        if isinstance(value, bool) or not isinstance(value, (int, float)):
+            raise ParameterError(f"{label}: {axis} must be a number [m], got {value!r}")
+        if not math.isfinite(value) or abs(value) > MAX_RADIUS:
+            raise ParameterError(f"{label}: {axis} = {value!r} is outside "
+                                 f"[-{MAX_RADIUS:g}, {MAX_RADIUS:g}] m")
+        position.append(float(value))
+    overrides = entry.get("overrides") or {}
+    if not isinstance(overrides, dict):
+        raise ParameterError(f"{label}: overrides must be a mapping of parameter: value")
+    bad = sorted(k for k in overrides if k not in SPEC_BY_NAME)
+    if bad:
+        raise ParameterError(f"{label}: unknown override(s) {', '.join(bad)} (the parameter "
+                             "names of the YAML files)")
+    shared = sorted(k for k in overrides if k in SHARED)
+    if shared:
+        raise ParameterError(f"{label}: {', '.join(shared)} cannot differ between tendons "
+                             "(one sea, site, time step and platform motion per layout)")
+    try:
+        params = base.replace(**overrides)
+    except ParameterError as e:
+        raise ParameterError(f"{label}: {e}") from None
+    return Tendon(name, position[0], position[1], params)
+
+
+__all__ = ["Layout", "Tendon", "SHARED"]

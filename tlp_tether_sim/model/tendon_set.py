@@ -1,0 +1,136 @@
+"""Every tendon of a layout stepped together: one sea, one clock, one platform motion.
+
+Each tendon is a :class:`~.stepper.Stepper` of its own parameters placed at its x along the
+waves (its Morison loads see the sea there: every component's phase advanced by k x). In
+``motion`` the platform's motion at its reference point (from the base's ``motion_source``,
+on the sea at x = 0) moves each top connector rigidly (:func:`~.platform.connector_states`).
+All tendons advance in one compiled call per block of steps (:func:`~.kernels.run_set_steps`),
+so the set costs the sum of its tendons' steps and no Python per tendon and step; a tendon in a
+set gives the same numbers as alone under the same top motion and sea.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from numba.typed import List
+
+from . import kernels
+from .kernels import DRIVE_COLUMNS, DRIVE_TENSION
+from .layout import Layout
+from .platform import connector_states, drive_rows, motion_source, ramped
+from .stepper import COLUMN, RECORD_COLUMNS, Records, Stepper
+from .waves import WaveField
+
+#: Columns of :attr:`SetRecords.summary`: the most loaded tendon now (its index in the layout,
+#: by utilisation), its utilisation, the least top tension over all tendons [N] and which.
+SUMMARY_COLUMNS = ("time", "most_loaded", "max_utilisation", "min_tension", "least_tensioned")
+
+
+@dataclass
+class SetRecords:
+    """The rows of one :meth:`TendonSet.advance`: per tendon, and the aggregate."""
+
+    tendons: dict[str, Records]   # name -> (S, len(RECORD_COLUMNS))
+    summary: np.ndarray           # (S, len(SUMMARY_COLUMNS))
+
+
+class TendonSet:
+    """The tendons of ``layout`` and the platform's motion that drives their tops.
+
+    Parameters
+    ----------
+    layout : Layout
+        The tendons; all share the base's sea, time step and platform motion.
+    """
+
+    def __init__(self, layout: Layout) -> None:
+        self.layout = layout
+        self.steppers = [Stepper(t.params, wave_offset=t.x) for t in layout.tendons]
+        base = layout.base
+        self.motion = base.top_boundary == "motion"
+        sea = WaveField.from_parameters(base)  # the platform's reference: x = 0
+        self._platform = (motion_source(base, sea.omega, sea.phase, sea.amplitude)
+                          if self.motion else None)
+        if self.motion and self._platform is None:
+            raise ValueError("motion_source 'topic': a layout runs offline on 'harmonic' or 'rao'")
+        self._scheme = self.steppers[0]._scheme
+        if self.motion:  # each connector starts where the platform's motion puts it at t = 0
+            first = self.drives_at(np.zeros(1))
+            for s, row in zip(self.steppers, first):
+                s.reset(motion=row[0])
+
+    @property
+    def time(self) -> float:
+        """Simulated time [s]."""
+        return self.steppers[0].time
+
+    def platform_states(self, times: np.ndarray) -> np.ndarray:
+        """The platform's (surge, heave, pitch) x (value, rate, acceleration) at its reference
+        point at ``times`` (S,) [s], shape (S, 3, 3), built up over ``ramp_time``."""
+        t = np.asarray(times, dtype=float)
+        return ramped(self._platform.states(t), t, self.layout.base.ramp_time)
+
+    def drives(self, steps: int) -> list[np.ndarray]:
+        """Each tendon's drive rows (steps, DRIVE_COLUMNS) for the next ``steps`` steps: its
+        own tension in ``force``, its connector's motion in ``motion``."""
+        if not self.motion:
+            out = []
+            for s in self.steppers:
+                d = np.zeros((steps, DRIVE_COLUMNS))
+                d[:, DRIVE_TENSION] = s.tension
+                out.append(d)
+            return out
+        return self.drives_at(self.time + self._scheme.dt * np.arange(1, steps + 1))
+
+    def drives_at(self, times: np.ndarray) -> list[np.ndarray]:
+        """Each tendon's connector drive rows (S, DRIVE_COLUMNS) at ``times`` (``motion``)."""
+        states = self.platform_states(times)
+        return [np.ascontiguousarray(drive_rows(connector_states(states, t.x, t.connector_height)))
+                for t in self.layout.tendons]
+
+    def advance(self, steps: int) -> SetRecords:
+        """Run ``steps`` steps of every tendon in one compiled call.
+
+        Raises
+        ------
+        SimulationError
+            If a tendon's solution diverges (its name in the message); every tendon keeps the
+            steps it completed.
+        """
+        for s in self.steppers:
+            s._check_running()
+        drives = self.drives(int(steps))
+        records = [Records(np.zeros((steps, len(RECORD_COLUMNS)))) for _ in self.steppers]
+        # typed lists, not tuples: one compiled kernel whatever the number of tendons
+        iterations = np.zeros(len(self.steppers), dtype=np.int64)
+        done, code, which = kernels.run_set_steps(
+            List([s._unit() for s in self.steppers]), self._scheme, List(drives), self.time,
+            List([r.view(np.ndarray) for r in records]), iterations)
+        for i, (s, rec, drive) in enumerate(zip(self.steppers, records, drives)):
+            count = done + 1 if 0 <= which and i < which else done
+            try:
+                s._settle(rec, drive, count, int(iterations[i]), code if i == which else 0)
+            except Exception as err:
+                name = self.layout.tendons[i].name
+                raise type(err)(f"tendon {name}: {err}") from err
+        names = self.layout.names
+        return SetRecords({n: r[:done] for n, r in zip(names, records)},
+                          summary(records, done))
+
+
+def summary(records: list[Records], count: int) -> np.ndarray:
+    """The aggregate rows (count, len(SUMMARY_COLUMNS)) of the tendons' ``records``."""
+    util = np.stack([r[:count, COLUMN["utilisation"]] for r in records])
+    tension = np.stack([r[:count, COLUMN["tension"]] for r in records])
+    out = np.empty((count, len(SUMMARY_COLUMNS)))
+    out[:, 0] = records[0][:count, COLUMN["time"]]
+    out[:, 1] = util.argmax(axis=0)
+    out[:, 2] = util.max(axis=0)
+    out[:, 3] = tension.min(axis=0)
+    out[:, 4] = tension.argmin(axis=0)
+    return out
+
+
+__all__ = ["TendonSet", "SetRecords", "SUMMARY_COLUMNS", "summary"]
