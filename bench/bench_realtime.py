@@ -212,6 +212,10 @@ VARIANTS = (
     ("motion, RAO + current", {"top_boundary": "motion", "motion_source": "rao",
                                "rao_file": "config/rao_example.yaml", "current_speed": 1.0,
                                "current_profile": "power", "axial_wave_load": True}),
+    ("same, built up over 20 s", {"top_boundary": "motion", "motion_source": "rao",
+                                  "rao_file": "config/rao_example.yaml", "current_speed": 1.0,
+                                  "current_profile": "power", "axial_wave_load": True,
+                                  "ramp_time": 20.0}),
 )
 
 
