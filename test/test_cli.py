@@ -201,3 +201,23 @@ def test_the_compiled_csv_formatter_writes_what_percent_9g_writes():
     rows = values[: len(values) // 4 * 4].reshape(-1, 4)
     expected = "".join(",".join("%.9g" % x for x in row) + "\n" for row in rows)
     assert format_rows(rows).decode("ascii") == expected
+
+
+def test_modes_runs_as_plain_python_without_importing_numba():
+    # modes starts in ~1 s: the compiled beam functions run as Python there (loading numba's
+    # cache alone took 0.7 s); the result is the compiled one
+    from tlp_tether_sim.cli import modes_report
+    from tlp_tether_sim.model import load_preset
+
+    r = subprocess.run([sys.executable, "-X", "importtime", "-m", "tlp_tether_sim", "modes",
+                        "--preset", "tlp_tendon", "--json"], capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr[-2000:]
+    imported = {line.rsplit("|", 1)[-1].strip() for line in r.stderr.splitlines()
+                if line.startswith("import time:")}
+    assert "tlp_tether_sim.model.kernels" in imported
+    assert not {m for m in imported if m == "numba" or m.startswith("numba.")}
+    report = json.loads(r.stdout)
+    compiled = modes_report(load_preset("tlp_tendon"))
+    for key in ("static_tip_axial_displacement_m", "static_tip_transverse_displacement_m",
+                "transverse_frequencies_hz", "axial_frequencies_hz"):
+        assert report[key] == pytest.approx(compiled[key], rel=1e-12, abs=1e-15)

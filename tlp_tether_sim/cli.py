@@ -93,8 +93,12 @@ def _add_model_options(p: argparse.ArgumentParser) -> None:
 
 def modes_report(params: TetherParameters, count: int = 5) -> dict[str, Any]:
     """Static tip stretch and the lowest natural frequencies, as the JSON of ``modes --json``."""
-    modes = natural_frequencies(Beam.from_parameters(params), params.tension)
-    static = Stepper(params.replace(initial_state="static")).q  # with the current's drag
+    from .model.current import current_drag
+    from .model.statics import static_equilibrium
+
+    beam = Beam.from_parameters(params)
+    modes = natural_frequencies(beam, params.tension)
+    static = static_equilibrium(beam, params.tension, lateral=current_drag(params, beam))
     return json_safe({
         **provenance(params),
         "static_tip_axial_displacement_m": float(modes.static[-2]),

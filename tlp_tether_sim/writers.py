@@ -17,7 +17,7 @@ from pathlib import Path
 from typing import Any, Iterable, Sequence
 
 import numpy as np
-from numba import njit
+from ._jit import njit
 
 from . import __version__
 from .model.parameters import TetherParameters

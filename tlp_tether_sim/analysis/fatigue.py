@@ -13,7 +13,7 @@ from dataclasses import dataclass
 
 import numpy as np
 import rainflow
-from numba import njit
+from .._jit import njit
 
 
 @dataclass(frozen=True)

@@ -11,7 +11,7 @@ Storage: ``band[i, d]`` holds A[i, i + d - bw] for d = 0..2 bw (row-wise band).
 from __future__ import annotations
 
 import numpy as np
-from numba import njit
+from .._jit import njit
 
 HALF_BANDWIDTH = 4
 

@@ -38,7 +38,7 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from numba import njit
+from .._jit import njit
 
 from .banded import HALF_BANDWIDTH
 from .morison import morison_coefficients
@@ -178,15 +178,20 @@ def first_axial_omega(p: TetherParameters) -> float:
     (beta = pi/2 without tip mass). Top held by the platform (``motion``): fixed-fixed,
     beta = pi.
     """
-    from scipy.optimize import brentq
-
     if p.top_boundary == "motion":
         return math.pi * math.sqrt(p.axial_stiffness / p.mass_per_length) / p.length
     ratio = p.mass_per_length * p.length / p.tip_mass if p.tip_mass > 0 else math.inf
-    if math.isinf(ratio):
-        b = math.pi / 2.0
-    else:
-        b = brentq(lambda x: x * math.tan(x) - ratio, 1e-12, math.pi / 2.0 - 1e-12)
+    b = math.pi / 2.0
+    if not math.isinf(ratio):
+        # beta tan(beta) rises from 0 to infinity on (0, pi/2): bisection to the last bit (the
+        # simulator node calls this at start, where importing scipy.optimize cost 0.45 s)
+        low, b = 0.0, math.pi / 2.0
+        for _ in range(64):
+            mid = 0.5 * (low + b)
+            if mid * math.tan(mid) < ratio:
+                low = mid
+            else:
+                b = mid
     return b * math.sqrt(p.axial_stiffness / p.mass_per_length) / p.length
 
 

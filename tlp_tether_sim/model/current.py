@@ -17,11 +17,15 @@ down-wave) and h the height above the sea bed, d the water depth:
 from __future__ import annotations
 
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from .parameters import ParameterError, TetherParameters
 from .presets import read_mapping
+
+if TYPE_CHECKING:  # beam imports numba; the current needs none of it
+    from .beam import Beam
 
 
 def read_current_table(path: str | Path) -> tuple[np.ndarray, np.ndarray]:
@@ -62,3 +66,16 @@ def current_velocities(params: TetherParameters, heights: np.ndarray) -> np.ndar
         depths, fractions = read_current_table(p.current_table)
         u = p.current_speed * np.interp(p.water_depth - h, depths, fractions)
     return np.where(wet, u, 0.0)
+
+
+def node_currents(params: TetherParameters, beam: "Beam") -> np.ndarray:
+    """The current's speed at the tether's nodes 1..N, shape (N,) [m/s] (0 at dry nodes)."""
+    u = current_velocities(params, beam.wet_height)
+    u[beam.wet_length <= 0.0] = 0.0
+    return u
+
+
+def current_drag(params: TetherParameters, beam: "Beam") -> np.ndarray:
+    """Drag of the steady current on the tether at rest, per node, shape (N,) [N]."""
+    u = node_currents(params, beam)
+    return beam.drag * np.abs(u) * u

@@ -35,7 +35,7 @@ import math
 from typing import NamedTuple
 
 import numpy as np
-from numba import njit
+from .._jit import njit
 
 from .banded import band_lu, band_solve
 from .beam import (_segment, add_end_tension, add_end_tension_tangent, add_rotary_inertia,

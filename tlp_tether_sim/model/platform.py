@@ -25,7 +25,7 @@ from pathlib import Path
 
 import numpy as np
 import yaml
-from numba import njit
+from .._jit import njit
 
 from .kernels import (DRIVE_COLUMNS, DRIVE_HEAVE, DRIVE_HEAVE_ACCELERATION, DRIVE_HEAVE_RATE,
                       DRIVE_PITCH, DRIVE_PITCH_RATE, DRIVE_SURGE, DRIVE_SURGE_ACCELERATION,

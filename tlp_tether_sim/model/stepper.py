@@ -32,7 +32,7 @@ import numpy as np
 
 from . import kernels
 from .beam import Beam
-from .current import current_velocities
+from .current import current_drag, node_currents
 from .kernels import DRIVE_COLUMNS, DRIVE_TENSION, Scheme, Tether
 from .parameters import SPEC_BY_NAME, ParameterError, TetherParameters
 from .platform import DEGREES_OF_FREEDOM, HarmonicMotion, drive_rows, motion_source, ramped
@@ -51,6 +51,13 @@ RECORD_COLUMNS = ("time", "tip_axial_displacement", "tip_transverse_displacement
 RECORD_UNITS = ("s", "m", "m", "Pa", "Pa", "Pa", "N", "m", "-", "N", "N", "rad", "rad", "N*m",
                 "N", "N")
 
+
+#: Newton stops when its correction of the displacements is below this fraction of the length.
+#: 1e-9 L: against a solution to 1e-14 L (tlp_tendon and the tether at N = 100, 80 s) the largest
+#: stress moves by 1.6e-6 of itself, the top tension by 0.25 N and the tip by 6e-9 m, 600 times
+#: below what halving the time step changes (0.1 %); 1e-10 L needed a second iteration at most
+#: steps of a moving top at N >= 100 (1.85 a step against 1.45 now).
+NEWTON_TOLERANCE = 1e-9
 
 #: Record column name -> index.
 COLUMN = {name: i for i, name in enumerate(RECORD_COLUMNS)}
@@ -166,8 +173,8 @@ class Stepper:
         self.params = params
         self.beam = Beam.from_parameters(params)
         am, af, beta, gamma = generalized_alpha_coefficients(params.rho_infinity)
-        self._scheme = Scheme(params.time_step, am, af, beta, gamma, 1e-10 * params.length, 30,
-                              REFACTOR_EVERY, RESYNC_EVERY)
+        self._scheme = Scheme(params.time_step, am, af, beta, gamma,
+                              NEWTON_TOLERANCE * params.length, 30, REFACTOR_EVERY, RESYNC_EVERY)
         self.reset(params.wave_seed)
 
     # ---- state ----------------------------------------------------------------------------
@@ -286,8 +293,7 @@ class Stepper:
         ver[dry] = 0.0
         w = self.waves
         omega, phase, amplitude = w.omega, w.phase, w.amplitude
-        self._current = current_velocities(p, self.beam.wet_height)
-        self._current[dry] = 0.0
+        self._current = node_currents(p, self.beam)
         if np.any(self._current != 0.0):
             # the steady current as one more component: omega = 0, cos(0) = 1, no elevation
             hor = np.hstack([hor, self._current[:, None]])
@@ -322,7 +328,7 @@ class Stepper:
 
     def current_drag(self) -> np.ndarray:
         """Drag of the steady current on the tether at rest, per node, shape (N,) [N]."""
-        return self.beam.drag * np.abs(self._current) * self._current
+        return current_drag(self.params, self.beam)
 
     def _acceleration(self, q: np.ndarray, qd: np.ndarray, t: float, drive: np.ndarray
                       ) -> np.ndarray:

@@ -16,7 +16,7 @@ from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
 import numpy as np
-from numba import njit
+from .._jit import njit
 from numpy.typing import ArrayLike, NDArray
 
 if TYPE_CHECKING:
