@@ -219,19 +219,23 @@ VARIANTS = (
 )
 
 
-def cost_table(title: str, preset: str, cases, sizes, duration: float) -> None:
-    """Per-step cost of each case of ``preset`` against the first, at each N, same run."""
+def cost_table(title: str, preset: str, cases, sizes, duration: float, rounds: int = 3) -> None:
+    """Per-step cost of each case of ``preset`` against the first, at each N, same run: the
+    cases interleaved over ``rounds`` rounds of ``duration / rounds`` each, the least cost of
+    each kept (this machine's load comes and goes within a minute; the least is the case's own
+    cost)."""
     width = max(len(label) for label, _ in cases) + 2
     print(f"\n{title:<{width}}{'N':>5}{'RTF':>9}{'us/step':>9}{'vs first':>10}")
     for n in sizes:
-        base = None
-        for label, changes in cases:
-            p = load_preset(preset, nodes=n, **changes)
-            rtf, _, _ = ours(p, duration)
-            step_us = p.time_step / rtf * 1e6
-            base = step_us if base is None else base
-            print(f"{label:<{width}}{n:5d}{rtf:9.0f}{step_us:9.2f}{step_us / base - 1:+9.0%}",
-                  flush=True)
+        params = [load_preset(preset, nodes=n, **changes) for _, changes in cases]
+        best = [math.inf] * len(cases)
+        for _ in range(rounds):
+            for k, p in enumerate(params):
+                rtf, _, _ = ours(p, duration / rounds)
+                best[k] = min(best[k], p.time_step / rtf * 1e6)
+        for (label, _), p, step_us in zip(cases, params, best):
+            print(f"{label:<{width}}{n:5d}{p.time_step / step_us * 1e6:9.0f}{step_us:9.2f}"
+                  f"{step_us / best[0] - 1:+9.0%}", flush=True)
 
 
 def variants(duration: float) -> None:
