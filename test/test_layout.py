@@ -164,6 +164,13 @@ def test_layout_command_runs_every_tendon_and_writes_their_records(tmp_path, cap
     assert len(rows) == 101 and rows[-1][1] in Layout.load("mit_nrel_tlp_layout.yaml").names
     bow = list(csv.reader(open(out / "tendon_bow_1.csv")))
     assert len(bow) == 101 and (out / "tendon_bow_1.json").is_file()
+    # each tendon's design checks, fatigue included, and the governing ones printed
+    import json
+    checks = json.loads((out / "tendon_bow_1.json").read_text())["design_checks"]
+    assert checks["utilisation"]["max"] == pytest.approx(
+        max(float(r[8]) for r in bow[1:]), rel=1e-6)
+    assert checks["fatigue"]["miner_damage"] > 0.0
+    assert "governing: utilisation" in text and "fatigue at the most loaded section" in text
     # nothing is overwritten unless asked; a bad layout is refused with its reason
     assert main(["layout", "--duration", "2", "--nodes", "10", "--out", str(out)]) == 2
     assert "exists" in capsys.readouterr().err

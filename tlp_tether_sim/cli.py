@@ -238,9 +238,10 @@ LAYOUT_BLOCK = 5000
 
 
 def cmd_layout(args: argparse.Namespace) -> int:
+    from .analysis.design import design_checks, fatigue_counter, format_checks
     from .model.layout import Layout
-    from .model.tendon_set import SUMMARY_COLUMNS, TendonSet
     from .model.stepper import COLUMN
+    from .model.tendon_set import SUMMARY_COLUMNS, TendonSet
     from .writers import write_records, write_table
 
     layout = Layout.load(args.file, _model_changes(args))
@@ -248,11 +249,16 @@ def cmd_layout(args: argparse.Namespace) -> int:
         for name in ("summary",) + tuple(f"tendon_{n}" for n in layout.names):
             output_file(args.out / f"{name}.csv", args.overwrite)
     tendons = TendonSet(layout)
+    fatigue = {t.name: fatigue_counter(t.params) for t in layout.tendons}
     steps = int(round(args.duration / layout.base.time_step))
     blocks, code = [], 0
     try:
         for start in range(0, steps, LAYOUT_BLOCK):
-            blocks.append(tendons.advance(min(LAYOUT_BLOCK, steps - start)))
+            block = tendons.advance(min(LAYOUT_BLOCK, steps - start), stresses=True)
+            for name, history in block.stresses.items():
+                fatigue[name].feed(history)
+            block.stresses = None  # fed: not kept
+            blocks.append(block)
     except SimulationError as err:
         print(f"error: {err}", file=sys.stderr)
         code = 3
@@ -269,6 +275,21 @@ def cmd_layout(args: argparse.Namespace) -> int:
         tension = r[:, COLUMN["tension"]]
         print(f"{t.name:<14}{t.x:8.3g}{t.y:8.3g}{tension.min() / 1e3:12.1f}"
               f"{tension.max() / 1e3:12.1f}{r[:, COLUMN['utilisation']].max():10.3f}")
+    checks = {}
+    for t, s in zip(layout.tendons, tendons.steppers):
+        if len(records[t.name]) > 8 and s.status == "running":
+            checks[t.name] = design_checks(
+                records[t.name], t.params, x=s.beam.x, envelope=s.tension_envelope(),
+                utilisation_envelope=s.utilisation_envelope(), fatigue=fatigue[t.name])
+    if checks:  # the tendon that governs each check, and the checks of the shortest life
+        def worst(key: str, field: str, largest: bool = True) -> str:
+            pick = max if largest else min
+            return pick(checks, key=lambda n: checks[n][key][field])
+
+        life = worst("fatigue", "life_years_at_this_sea", largest=False)
+        print(f"governing: utilisation {worst('utilisation', 'max')}, least tension "
+              f"{worst('tension', 'min_n', largest=False)}, fatigue {life}; checks of {life}:")
+        print("\n".join(f"  {line}" for line in format_checks(checks[life])))
     top = int(summary[:, 2].argmax())
     low = int(summary[:, 3].argmin())
     print(f"most loaded: {layout.names[int(summary[top, 1])]}, utilisation "
@@ -279,7 +300,7 @@ def cmd_layout(args: argparse.Namespace) -> int:
         for t in layout.tendons:
             write_records(args.out / f"tendon_{t.name}.csv", records[t.name], t.params,
                           extra={"layout": str(args.file), "tendon": t.name, "x_m": t.x,
-                                 "y_m": t.y})
+                                 "y_m": t.y, "design_checks": checks.get(t.name)})
         rows = [[r[0], layout.names[int(r[1])], r[2], r[3], layout.names[int(r[4])]]
                 for r in summary]
         write_table(args.out / "summary.csv", SUMMARY_COLUMNS, rows, layout.base,

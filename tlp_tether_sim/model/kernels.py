@@ -702,11 +702,12 @@ class Unit(NamedTuple):
 
 
 @njit(cache=True, nogil=True)
-def run_set_steps(units, scheme: Scheme, drives, t0: float, records,
+def run_set_steps(units, scheme: Scheme, drives, t0: float, records, totals,
                   iterations: np.ndarray) -> tuple[int, int, int]:
     """:func:`run_steps` for several tendons in one call, each step of every tendon before
     the next step (one clock). ``units``, ``drives`` (S, DRIVE_COLUMNS) and ``records`` are
-    typed lists with one item per tendon (one compiled kernel for any number of tendons);
+    typed lists with one item per tendon (one compiled kernel for any number of tendons), so
+    is ``totals``: each tendon's total stress at every node (S, N + 1), when it has rows;
     ``iterations`` (T,) gets each tendon's Newton iterations.
 
     Returns (steps done by every tendon, code of the failing step or 0, index of the failing
@@ -721,6 +722,8 @@ def run_set_steps(units, scheme: Scheme, drives, t0: float, records,
             if code < 0:
                 return s, code, i
             iterations[i] += code
+            if totals[i].shape[0] > 0:
+                totals[i][s, :] = u.scratch.profile[2]
             _record_step(u.tether, u.sea, u.scratch, u.q, drives[i][s], t + scheme.dt,
                          records[i][s], u.envelope)
     return drives[0].shape[0], 0, -1

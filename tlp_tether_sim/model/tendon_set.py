@@ -34,6 +34,7 @@ class SetRecords:
 
     tendons: dict[str, Records]   # name -> (S, len(RECORD_COLUMNS))
     summary: np.ndarray           # (S, len(SUMMARY_COLUMNS))
+    stresses: dict[str, np.ndarray] | None = None  # name -> total stress (S, N + 1) [Pa]
 
 
 class TendonSet:
@@ -90,8 +91,9 @@ class TendonSet:
         return [np.ascontiguousarray(drive_rows(connector_states(states, t.x, t.connector_height)))
                 for t in self.layout.tendons]
 
-    def advance(self, steps: int) -> SetRecords:
-        """Run ``steps`` steps of every tendon in one compiled call.
+    def advance(self, steps: int, *, stresses: bool = False) -> SetRecords:
+        """Run ``steps`` steps of every tendon in one compiled call; with ``stresses`` the total
+        stress at every node of every tendon after each step too (for fatigue).
 
         Raises
         ------
@@ -105,9 +107,11 @@ class TendonSet:
         records = [Records(np.zeros((steps, len(RECORD_COLUMNS)))) for _ in self.steppers]
         # typed lists, not tuples: one compiled kernel whatever the number of tendons
         iterations = np.zeros(len(self.steppers), dtype=np.int64)
+        totals = [np.zeros((steps if stresses else 0, s.params.nodes + 1))
+                  for s in self.steppers]
         done, code, which = kernels.run_set_steps(
             List([s._unit() for s in self.steppers]), self._scheme, List(drives), self.time,
-            List([r.view(np.ndarray) for r in records]), iterations)
+            List([r.view(np.ndarray) for r in records]), List(totals), iterations)
         for i, (s, rec, drive) in enumerate(zip(self.steppers, records, drives)):
             count = done + 1 if 0 <= which and i < which else done
             try:
@@ -117,7 +121,8 @@ class TendonSet:
                 raise type(err)(f"tendon {name}: {err}") from err
         names = self.layout.names
         return SetRecords({n: r[:done] for n, r in zip(names, records)},
-                          summary(records, done))
+                          summary(records, done),
+                          {n: h[:done] for n, h in zip(names, totals)} if stresses else None)
 
 
 def summary(records: list[Records], count: int) -> np.ndarray:
