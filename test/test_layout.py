@@ -177,3 +177,20 @@ def test_layout_command_runs_every_tendon_and_writes_their_records(tmp_path, cap
     bad = write(tmp_path, "base: tether\ntendons: [{name: a, x: 0, y: 0, overrides: {x: 1}}]\n")
     assert main(["layout", str(bad), "--duration", "1"]) == 2
     assert "unknown override(s) x" in capsys.readouterr().err
+
+
+def test_a_diverging_tendon_is_named_and_the_others_keep_their_steps():
+    from tlp_tether_sim.model import SimulationError
+    from tlp_tether_sim.model.layout import Tendon
+
+    base = load_preset("tether", nodes=14, significant_wave_height=15.0)
+    weak = base.replace(tension=0.05 * base.tension, initial_state="undeformed")  # buckles
+    layout = Layout("three", "", base, (Tendon("a", 0.0, 0.0, base), Tendon("b", 10.0, 0.0, weak),
+                                        Tendon("c", 20.0, 0.0, base)))
+    tendons = TendonSet(layout)
+    with pytest.raises(SimulationError, match="tendon b: .*buckling") as err:
+        tendons.advance(3000)
+    a, b, c = tendons.steppers
+    assert (a.status, a.steps) == ("running", 3000)
+    assert b.status == "failed" and 0 < b.steps == len(err.value.records) < 3000
+    assert (c.status, c.steps) == ("running", 0)  # not started: the block stopped at b

@@ -3,6 +3,8 @@
 import signal
 import subprocess
 import sys
+import threading
+import time
 
 import numpy as np
 import pytest
@@ -18,6 +20,23 @@ def _start(ns, bag, *extra):
     return subprocess.Popen([sys.executable, "-m", "tlp_tether_sim.nodes.recorder", "--ros-args",
                              "-r", f"__ns:={ns}", "-p", f"output:={bag}", *extra],
                             stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+
+
+def _wait_recording(proc, timeout: float = 60.0) -> None:
+    """Until the recorder logs its 'recording ...' line (its bag is open): a fixed wait let a
+    signal reach a recorder still importing on a loaded machine, which then wrote no bag."""
+    lines: list[str] = []
+    started = threading.Event()
+
+    def read() -> None:
+        for line in proc.stdout:
+            lines.append(line)
+            if "recording " in line:
+                started.set()
+                return
+
+    threading.Thread(target=read, daemon=True).start()
+    assert started.wait(timeout), "the recorder did not start:\n" + "".join(lines)
 
 
 def _stop(proc, sig=signal.SIGINT):
@@ -85,8 +104,8 @@ def test_overwrite_replaces_only_a_bag_this_recorder_wrote(tmp_path):
     ours = tmp_path / "ours"
     for _ in range(2):  # the second run replaces the first run's bag
         proc = _start("/rec_ow", ours, "-p", "overwrite:=true")
-        with ros_context() as (ctx, ex):
-            spin_for(ex, 2.0)
+        _wait_recording(proc)
+        time.sleep(0.5)
         _stop(proc)
         assert proc.returncode == 0
         with Reader(ours) as reader:

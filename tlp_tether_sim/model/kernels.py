@@ -703,27 +703,34 @@ class Unit(NamedTuple):
 
 @njit(cache=True, nogil=True)
 def run_set_steps(units, scheme: Scheme, drives, t0: float, records, totals,
-                  iterations: np.ndarray) -> tuple[int, int, int]:
-    """:func:`run_steps` for several tendons in one call, each step of every tendon before
-    the next step (one clock). ``units``, ``drives`` (S, DRIVE_COLUMNS) and ``records`` are
-    typed lists with one item per tendon (one compiled kernel for any number of tendons), so
-    is ``totals``: each tendon's total stress at every node (S, N + 1), when it has rows;
-    ``iterations`` (T,) gets each tendon's Newton iterations.
+                  iterations: np.ndarray, done: np.ndarray) -> tuple[int, int]:
+    """:func:`run_steps` for several tendons in one call. ``units``, ``drives``
+    (S, DRIVE_COLUMNS) and ``records`` are typed lists with one item per tendon (one compiled
+    kernel for any number of tendons), so is ``totals``: each tendon's total stress at every
+    node (S, N + 1), when it has rows; ``iterations`` and ``done`` (T,) get each tendon's
+    Newton iterations and steps.
 
-    Returns (steps done by every tendon, code of the failing step or 0, index of the failing
-    tendon or -1); the tendons before it have done one step more.
+    Tendon by tendon through the block: while the platform's motion is prescribed no tendon
+    depends on another, and one tendon's working set stays in the cache (stepping all tendons
+    step by step cost 4-27 % more); a platform coupled to them will need the steps interleaved.
+
+    Returns (code of the failing step or 0, index of the failing tendon or -1); the tendons
+    after a failing one have not started.
     """
-    for s in range(drives[0].shape[0]):
-        t = t0 + s * scheme.dt
-        for i in range(len(units)):
-            u = units[i]
+    for i in range(len(units)):
+        u = units[i]
+        drive, record, total = drives[i], records[i], totals[i]
+        for s in range(drive.shape[0]):
+            t = t0 + s * scheme.dt
             code = gen_alpha_step(u.tether, u.sea, scheme, u.scratch, u.q, u.qd, u.qdd, t,
-                                  drives[i][s])
+                                  drive[s])
             if code < 0:
-                return s, code, i
+                done[i] = s
+                return code, i
             iterations[i] += code
-            if totals[i].shape[0] > 0:
-                totals[i][s, :] = u.scratch.profile[2]
-            _record_step(u.tether, u.sea, u.scratch, u.q, drives[i][s], t + scheme.dt,
-                         records[i][s], u.envelope)
-    return drives[0].shape[0], 0, -1
+            if total.shape[0] > 0:
+                total[s, :] = u.scratch.profile[2]
+            _record_step(u.tether, u.sea, u.scratch, u.q, drive[s], t + scheme.dt, record[s],
+                         u.envelope)
+        done[i] = drive.shape[0]
+    return 0, -1

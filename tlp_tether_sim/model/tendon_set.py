@@ -107,22 +107,25 @@ class TendonSet:
         records = [Records(np.zeros((steps, len(RECORD_COLUMNS)))) for _ in self.steppers]
         # typed lists, not tuples: one compiled kernel whatever the number of tendons
         iterations = np.zeros(len(self.steppers), dtype=np.int64)
+        done = np.zeros(len(self.steppers), dtype=np.int64)
         totals = [np.zeros((steps if stresses else 0, s.params.nodes + 1))
                   for s in self.steppers]
-        done, code, which = kernels.run_set_steps(
+        code, which = kernels.run_set_steps(
             List([s._unit() for s in self.steppers]), self._scheme, List(drives), self.time,
-            List([r.view(np.ndarray) for r in records]), List(totals), iterations)
+            List([r.view(np.ndarray) for r in records]), List(totals), iterations, done)
+        failure = None
         for i, (s, rec, drive) in enumerate(zip(self.steppers, records, drives)):
-            count = done + 1 if 0 <= which and i < which else done
             try:
-                s._settle(rec, drive, count, int(iterations[i]), code if i == which else 0)
-            except Exception as err:
-                name = self.layout.tendons[i].name
-                raise type(err)(f"tendon {name}: {err}") from err
+                s._settle(rec, drive, int(done[i]), int(iterations[i]), code if i == which else 0)
+            except Exception as err:  # every tendon settled first: each keeps its steps
+                failure = type(err)(f"tendon {self.layout.tendons[i].name}: {err}")
+                failure.records = getattr(err, "records", None)
+        if failure is not None:
+            raise failure
         names = self.layout.names
-        return SetRecords({n: r[:done] for n, r in zip(names, records)},
-                          summary(records, done),
-                          {n: h[:done] for n, h in zip(names, totals)} if stresses else None)
+        return SetRecords({n: r[:steps] for n, r in zip(names, records)},
+                          summary(records, steps),
+                          {n: h[:steps] for n, h in zip(names, totals)} if stresses else None)
 
 
 def summary(records: list[Records], count: int) -> np.ndarray:
