@@ -47,10 +47,10 @@ def main() -> None:
         lay = layout(count, changes)
         steps = int(round(args.duration / lay.base.time_step))
         tendons = TendonSet(lay)
+        drives = tendons.drives(steps)  # the same rows the set steps under
         t0 = time.perf_counter()
         tendons.advance(steps)
         wall = time.perf_counter() - t0
-        drives = TendonSet(lay).drives(steps)
         alone = 0.0
         for tendon, drive in zip(lay.tendons, drives):
             s = Stepper(tendon.params, wave_offset=tendon.x)

@@ -197,6 +197,14 @@ def ramp_factor(t: float, ramp: float) -> float:
     return x * x * x * (10.0 + x * (6.0 * x - 15.0))
 
 
+def ramp_rates(t: np.ndarray, ramp: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """:func:`ramp_factor` r at times ``t`` (any shape, 0 <= t <= ``ramp``) [s] with its first
+    and second time derivatives r' [1/s], r'' [1/s^2] (for the platform's ramped motion)."""
+    x = np.clip(np.asarray(t, dtype=float), 0.0, ramp) / ramp
+    return (x**3 * (10.0 + x * (6.0 * x - 15.0)), 30.0 * x**2 * (1.0 - x) ** 2 / ramp,
+            60.0 * x * (1.0 - x) * (1.0 - 2.0 * x) / ramp**2)
+
+
 def make_scratch(n: int, sea: Sea) -> Scratch:
     """Fresh work arrays for N nodes and this sea (no kept matrix, phases to compute)."""
     p = sea.omega.shape[0]
@@ -704,7 +712,7 @@ class Unit(NamedTuple):
 @njit(cache=True, nogil=True)
 def run_set_steps(units, scheme: Scheme, drives, t0: float, records, totals,
                   iterations: np.ndarray, done: np.ndarray) -> tuple[int, int]:
-    """:func:`run_steps` for several tendons in one call. ``units``, ``drives``
+    """:func:`run_steps` of several tendons in one call. ``units``, ``drives``
     (S, DRIVE_COLUMNS) and ``records`` are typed lists with one item per tendon (one compiled
     kernel for any number of tendons), so is ``totals``: each tendon's total stress at every
     node (S, N + 1), when it has rows; ``iterations`` and ``done`` (T,) get each tendon's
@@ -719,18 +727,9 @@ def run_set_steps(units, scheme: Scheme, drives, t0: float, records, totals,
     """
     for i in range(len(units)):
         u = units[i]
-        drive, record, total = drives[i], records[i], totals[i]
-        for s in range(drive.shape[0]):
-            t = t0 + s * scheme.dt
-            code = gen_alpha_step(u.tether, u.sea, scheme, u.scratch, u.q, u.qd, u.qdd, t,
-                                  drive[s])
-            if code < 0:
-                done[i] = s
-                return code, i
-            iterations[i] += code
-            if total.shape[0] > 0:
-                total[s, :] = u.scratch.profile[2]
-            _record_step(u.tether, u.sea, u.scratch, u.q, drive[s], t + scheme.dt, record[s],
-                         u.envelope)
-        done[i] = drive.shape[0]
+        done[i], iterations[i], code = run_steps(u.tether, u.sea, scheme, u.scratch, drives[i],
+                                                 u.q, u.qd, u.qdd, t0, records[i], totals[i],
+                                                 u.envelope)
+        if code < 0:
+            return code, i
     return 0, -1

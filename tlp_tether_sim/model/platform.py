@@ -29,7 +29,7 @@ from .._jit import njit
 
 from .kernels import (DRIVE_COLUMNS, DRIVE_HEAVE, DRIVE_HEAVE_ACCELERATION, DRIVE_HEAVE_RATE,
                       DRIVE_PITCH, DRIVE_PITCH_RATE, DRIVE_SURGE, DRIVE_SURGE_ACCELERATION,
-                      DRIVE_SURGE_RATE)
+                      DRIVE_SURGE_RATE, ramp_rates)
 from .parameters import ParameterError, TetherParameters
 from .presets import read_mapping, resolve_config_file
 from .statics import static_axial_force
@@ -261,10 +261,7 @@ def ramped(states: np.ndarray, times: np.ndarray, ramp: float) -> np.ndarray:
     if ramp <= 0.0 or not np.any(t < ramp):
         return states
     early = t < ramp
-    x = np.clip(t[early], 0.0, ramp) / ramp
-    r = (x**3 * (10.0 + x * (6.0 * x - 15.0)))[:, None]
-    r1 = (30.0 * x**2 * (1.0 - x) ** 2 / ramp)[:, None]
-    r2 = (60.0 * x * (1.0 - x) * (1.0 - 2.0 * x) / ramp**2)[:, None]
+    r, r1, r2 = (rate[:, None] for rate in ramp_rates(t[early], ramp))
     out = states.copy()
     value, rate, acc = states[early, :, 0], states[early, :, 1], states[early, :, 2]
     out[early, :, 0] = r * value

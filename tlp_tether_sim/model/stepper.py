@@ -153,6 +153,8 @@ class Stepper:
         Position of the tendon along the wave direction [m] (a tendon of a layout): every
         component's phase advanced by k x, so the tendon, its elevation record and its own
         motion source see the sea there (the long-crested sea travels towards +x).
+    motion : ndarray, shape (DRIVE_COLUMNS,), optional
+        ``motion``: the connector's drive row at t = 0 (see :meth:`reset`).
 
     Attributes
     ----------
@@ -166,7 +168,8 @@ class Stepper:
         Simulated time [s].
     """
 
-    def __init__(self, params: TetherParameters, *, wave_offset: float = 0.0) -> None:
+    def __init__(self, params: TetherParameters, *, wave_offset: float = 0.0,
+                 motion: np.ndarray | None = None) -> None:
         if not math.isfinite(wave_offset):
             raise ValueError(f"wave_offset = {wave_offset!r} is not finite [m]")
         self.wave_offset = float(wave_offset)
@@ -175,7 +178,7 @@ class Stepper:
         am, af, beta, gamma = generalized_alpha_coefficients(params.rho_infinity)
         self._scheme = Scheme(params.time_step, am, af, beta, gamma,
                               NEWTON_TOLERANCE * params.length, 30, REFACTOR_EVERY, RESYNC_EVERY)
-        self.reset(params.wave_seed)
+        self.reset(params.wave_seed, motion=motion)
 
     # ---- state ----------------------------------------------------------------------------
     @property

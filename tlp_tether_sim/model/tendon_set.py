@@ -48,7 +48,6 @@ class TendonSet:
 
     def __init__(self, layout: Layout) -> None:
         self.layout = layout
-        self.steppers = [Stepper(t.params, wave_offset=t.x) for t in layout.tendons]
         base = layout.base
         self.motion = base.top_boundary == "motion"
         sea = WaveField.from_parameters(base)  # the platform's reference: x = 0
@@ -56,11 +55,12 @@ class TendonSet:
                           if self.motion else None)
         if self.motion and self._platform is None:
             raise ValueError("motion_source 'topic': a layout runs offline on 'harmonic' or 'rao'")
+        # each connector starts where the platform's motion puts it at t = 0
+        first = ([rows[0] for rows in self.drives_at(np.zeros(1))] if self.motion
+                 else [None] * len(layout.tendons))
+        self.steppers = [Stepper(t.params, wave_offset=t.x, motion=row)
+                         for t, row in zip(layout.tendons, first)]
         self._scheme = self.steppers[0]._scheme
-        if self.motion:  # each connector starts where the platform's motion puts it at t = 0
-            first = self.drives_at(np.zeros(1))
-            for s, row in zip(self.steppers, first):
-                s.reset(motion=row[0])
 
     @property
     def time(self) -> float:
