@@ -26,6 +26,7 @@ notes: >-
   platform.
 base: mit_nrel_tlp_tendon
 platform: coupled
+axial_law: tension_only  # a slack tendon carries no force; the run goes on through the snap
 hull: mit_nrel_tlp_hull.yaml
 platform_rao: mit_nrel_tlp_benchmark_rao_origin.yaml
 tendons:

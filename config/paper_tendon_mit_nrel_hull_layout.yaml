@@ -24,6 +24,7 @@ notes: >-
   55 m below the still-water level.
 base: tlp_tendon
 platform: coupled
+axial_law: tension_only  # a slack tendon carries no force; the run goes on through the snap
 hull: mit_nrel_tlp_hull.yaml
 platform_rao: mit_nrel_tlp_rao_origin.yaml
 tendons:

@@ -379,13 +379,16 @@ def cmd_layout(args: argparse.Namespace) -> int:
     summary = SetSummary(np.vstack([b.summary for b in blocks]))
     platform = (PlatformRecords(np.vstack([b.platform for b in blocks])) if layout.coupled
                 else None)
+    now = float(summary.time[-1])
+    slack = {name: counter.report(now) for name, counter in run.slack.items()}
     failed = None
     if tendons.failures or tendons.broken:
         from .model.damaged import failure_report
 
         failed = failure_report(tendons, records)
     if args.json:
-        json.dump(json_safe(layout_report(layout, tendons, records, platform, failed, code)),
+        json.dump(json_safe(layout_report(layout, tendons, records, platform, failed, code,
+                                          slack)),
                   sys.stdout, indent=2, allow_nan=False)
         print()
         return code
@@ -413,6 +416,7 @@ def cmd_layout(args: argparse.Namespace) -> int:
         _print_tension_bands(records, layout, {"heave": periods[2], "pitch": periods[4]})
     if failed is not None:
         print("\n".join(format_failures(failed)))
+    print("\n".join(format_slack(slack)))
     print(f"{'tendon':<14}{'x [m]':>8}{'y [m]':>8}{'min T [kN]':>12}{'max T [kN]':>12}"
           f"{'max util':>10}")
     broken = tendons.broken
@@ -453,7 +457,7 @@ def cmd_layout(args: argparse.Namespace) -> int:
                 for t, most, u, low_t, least in zip(s.time, s.most_loaded, s.max_utilisation,
                                                     s.min_tension, s.least_tensioned)]
         write_table(args.out / "summary.csv", SUMMARY_COLUMNS, rows, layout.base,
-                    layout=str(args.file), tendons=list(layout.names))
+                    layout=str(args.file), tendons=list(layout.names), slack=slack)
         if platform is not None:
             write_table(args.out / "platform.csv",
                         [f"{c} [{u}]" for c, u in zip(PlatformRecords.columns,
@@ -466,8 +470,9 @@ def cmd_layout(args: argparse.Namespace) -> int:
 
 
 def layout_report(layout: "Layout", tendons, records: dict, platform, failed: dict | None,
-                  code: int) -> dict[str, Any]:
-    """``layout --json``: every tendon's extremes, the platform's motion and periods (coupled)
+                  code: int, slack: dict[str, dict] | None = None) -> dict[str, Any]:
+    """``layout --json``: every tendon's extremes and slack events
+    (:meth:`~.model.slack.SlackCounter.report`), the platform's motion and periods (coupled)
     and the failures' report (:func:`~.model.damaged.failure_report`)."""
     from .model.coupled_platform import PLATFORM_DOFS
     from .model.stepper import COLUMN
@@ -480,6 +485,8 @@ def layout_report(layout: "Layout", tendons, records: dict, platform, failed: di
             "x_m": t.x, "y_m": t.y, "min_tension_n": float(r[:, COLUMN["tension"]].min()),
             "max_tension_n": float(r[:, COLUMN["tension"]].max()),
             "max_utilisation": float(np.nanmax(r[:, COLUMN["utilisation"]]))}
+        if slack is not None:
+            out["tendons"][t.name]["slack"] = slack[t.name]
     if platform is not None and len(platform):
         c = tendons.coupled
         periods = c.modes.periods if tendons.panel is None else tendons.panel.periods
@@ -493,6 +500,19 @@ def layout_report(layout: "Layout", tendons, records: dict, platform, failed: di
     if failed is not None:
         out.update(failed)
     return out
+
+
+def format_slack(slack: dict[str, dict]) -> list[str]:
+    """The text lines of the tendons that went slack (:meth:`~.model.slack.SlackCounter.report`;
+    none if none did)."""
+    lines = []
+    for name, r in slack.items():
+        if r["events"]:
+            lines.append(f"slack {name}: {r['events']} event(s), {r['total_s']:.4g} s in all, "
+                         f"longest {r['longest_s']:.4g} s; snap peak "
+                         f"{r['snap_peak_n'] / 1e3:.1f} kN = {r['snap_peak_over_static']:.3f} "
+                         "x static" + (" (slack at the end)" if r["slack_now"] else ""))
+    return lines
 
 
 def format_failures(report: dict[str, Any]) -> list[str]:

@@ -20,6 +20,7 @@ from .model.budget import check_memory, record_bytes, stepper_bytes
 from .model.coupled_platform import PLATFORM_COLUMNS
 from .model.failure import Failure
 from .model.layout import Layout
+from .model.slack import SlackCounter, feed_slack, slack_counters
 from .model.stepper import RECORD_COLUMNS
 from .model.tendon_set import SUMMARY_COLUMNS, SetRecords, TendonSet
 
@@ -37,6 +38,8 @@ class LayoutRun:
     fatigue: dict[str, StreamingFatigue] = field(default_factory=dict)
     #: the divergence that stopped the run early (each tendon keeps the steps it made), or None
     error: SimulationError | None = None
+    #: tendon name -> its slack events (:mod:`.model.slack`), against its static top tension
+    slack: dict[str, SlackCounter] = field(default_factory=dict)
 
     @property
     def steps(self) -> int:
@@ -80,12 +83,14 @@ def run_layout(layout: Layout, duration: float, *, block: int = LAYOUT_BLOCK,
                  f"layout {layout.name!r}: {len(layout.tendons)} tendons over {steps} steps")
     run = LayoutRun(TendonSet(layout, failures=failures),
                     fatigue={t.name: fatigue_counter(t.params) for t in layout.tendons})
+    run.slack = slack_counters(run.tendons.layout.names, run.tendons.steppers)
     try:
         for start in range(0, steps, block):
             records = run.tendons.advance(min(block, steps - start), stresses=True)
             for name, history in records.stresses.items():
                 run.fatigue[name].feed(history)
             records.stresses = None  # fed: not kept
+            feed_slack(run.slack, records.tendons)
             run.blocks.append(records)
     except SimulationError as err:
         run.error = err

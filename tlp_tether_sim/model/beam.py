@@ -212,6 +212,33 @@ def _segment(q: np.ndarray, j: int, h: float) -> tuple[float, float]:
     return s, (q[2 * j] - uj) / h + 0.5 * s * s
 
 
+@njit(cache=True, inline="always")
+def slack_signature(j: int, n: int, strain: float, slack_strain: float) -> float:
+    """What segment ``j`` of ``n`` at ``strain`` below ``slack_strain`` (delta) adds to the
+    signature of a slack pattern: slack (eps <= -delta) 1 + (n + 1) (j + 1)^2, so the sum is
+    count + (n + 1) (sum of squares), exact in a float, and tells patterns apart by both (two
+    that share both are taken as one: the kept matrix then serves until Newton slows, which
+    refreshes it anyway); in the transition (|eps| < delta) a value that moves with its strain,
+    so that the matrix is refreshed at every iteration while a segment is there."""
+    base = 1.0 + (j + 1.0) * (j + 1.0) * (n + 1.0)
+    return base if strain <= -slack_strain else base * (3.0 + strain / slack_strain)
+
+
+@njit(cache=True, inline="always")
+def tension_only_force(ea: float, strain: float, slack_strain: float) -> tuple[float, float]:
+    """(N, dN/deps) [N] of the tension-only law at ``strain`` below ``slack_strain`` delta:
+    0 when slack (eps <= -delta); over the transition |eps| < delta the C1 quadratic
+    EA (eps + delta)^2 / (4 delta), which meets 0 and the linear EA eps with their slopes.
+    Why the transition: with a kink at 0 Newton's iterations at a segment that carries ~0
+    (the lowest of a hanging tendon, each at a node's weight over EA) flip it between slack
+    and taut without end; delta = P_E / EA (:func:`slack_strain`) keeps the force there below
+    the Euler load, what a buckled segment carries."""
+    if strain <= -slack_strain:
+        return 0.0, 0.0
+    x = strain + slack_strain
+    return ea * x * x / (4.0 * slack_strain), ea * x / (2.0 * slack_strain)
+
+
 @njit(cache=True)
 def _add_outer(band: np.ndarray, idx: np.ndarray, w: np.ndarray, c: float) -> None:
     """band[idx, idx] += c w w^T, skipping the fixed anchor DOFs (idx < 0)."""
@@ -234,19 +261,30 @@ def internal_force(q: np.ndarray, n: int, h: float, ea: float, ei: float, k0: fl
 
 @njit(cache=True)
 def add_section_forces(q: np.ndarray, qd: np.ndarray, n: int, h: float, ea: float, ei: float,
-                       k0: float, beta: float, out: np.ndarray) -> None:
+                       k0: float, beta: float, out: np.ndarray,
+                       slack_strain: float = 0.0) -> float:
     """out += dV/dq + beta K(q) qd: elastic forces with Kelvin-Voigt damping.
 
     The segment force is EA (eps + beta eps_t) and the nodal moment EI (kappa + beta kappa_t),
-    so beta = 0 gives the elastic forces alone (``qd`` is then not used).
+    so beta = 0 gives the elastic forces alone (``qd`` is then not used). ``slack_strain``
+    delta > 0 (``axial_law: tension_only``): below delta the segment force is
+    N(eps) + beta N'(eps) eps_t with N of :func:`tension_only_force` (0 when slack); the
+    :func:`slack_signature` of those segments is returned (0 when none is).
     """
+    slack = 0.0
     for j in range(n):  # segment between node j and j+1
         s, strain = _segment(q, j, h)
+        rate = 0.0
         if beta != 0.0:
             duj = qd[2 * j - 2] if j > 0 else 0.0
             dvj = qd[2 * j - 1] if j > 0 else 0.0
-            strain += beta * ((qd[2 * j] - duj) / h + s * (qd[2 * j + 1] - dvj) / h)
-        axial = ea * strain
+            rate = beta * ((qd[2 * j] - duj) / h + s * (qd[2 * j + 1] - dvj) / h)
+        if strain < slack_strain and slack_strain > 0.0:  # (never with the linear law)
+            slack += slack_signature(j, n, strain, slack_strain)
+            force, slope = tension_only_force(ea, strain, slack_strain)
+            axial = force + slope * rate
+        else:
+            axial = ea * (strain + rate)
         if j > 0:
             out[2 * j - 2] -= axial
             out[2 * j - 1] -= axial * s
@@ -264,12 +302,15 @@ def add_section_forces(q: np.ndarray, qd: np.ndarray, n: int, h: float, ea: floa
         out[2 * i - 1] -= 2.0 * moment
         out[2 * i + 1] += moment
     out[1] += k0 * (q[1] + beta * qd[1])
+    return slack
 
 
 @njit(cache=True)
 def add_tangent(q: np.ndarray, n: int, h: float, ea: float, ei: float, k0: float,
-                scale: float, band: np.ndarray) -> None:
-    """band += scale * d(internal_force)/dq (row-wise band, half-bandwidth 4)."""
+                scale: float, band: np.ndarray, slack_strain: float = 0.0) -> None:
+    """band += scale * d(internal_force)/dq (row-wise band, half-bandwidth 4); below
+    ``slack_strain`` (``axial_law: tension_only``) with the law's N and N' in place of EA eps
+    and EA (:func:`tension_only_force`: nothing from a slack segment)."""
     bw = (band.shape[1] - 1) // 2
     g = np.empty(4)
     idx = np.empty(4, dtype=np.int64)
@@ -277,9 +318,16 @@ def add_tangent(q: np.ndarray, n: int, h: float, ea: float, ei: float, k0: float
         s, strain = _segment(q, j, h)
         g[0], g[1], g[2], g[3] = -1.0, -s, 1.0, s
         idx[0], idx[1], idx[2], idx[3] = 2 * j - 2, 2 * j - 1, 2 * j, 2 * j + 1
-        _add_outer(band, idx, g, scale * ea / h)
-        # geometric stiffness N/h on the v-v block
-        geo = scale * ea * strain / h
+        if strain < slack_strain and slack_strain > 0.0:
+            force, slope = tension_only_force(ea, strain, slack_strain)
+            if slope == 0.0:
+                continue
+            _add_outer(band, idx, g, scale * slope / h)
+            geo = scale * force / h
+        else:
+            _add_outer(band, idx, g, scale * ea / h)
+            # geometric stiffness N/h on the v-v block
+            geo = scale * ea * strain / h
         band[2 * j + 1, bw] += geo
         if j > 0:
             band[2 * j - 1, bw] += geo
@@ -405,18 +453,27 @@ def segment_3d(q: np.ndarray, j: int, h: float) -> tuple[float, float, float]:
 
 @njit(cache=True)
 def add_section_forces_3d(q: np.ndarray, qd: np.ndarray, n: int, h: float, ea: float,
-                          ei: float, k0: float, beta: float, out: np.ndarray) -> None:
+                          ei: float, k0: float, beta: float, out: np.ndarray,
+                          slack_strain: float = 0.0) -> float:
     """:func:`add_section_forces` of a tendon in 3-D (``q`` shape (3N,)): the segment force
-    EA (eps + beta eps_t) on both slopes, the bending moments and the anchor spring in both
-    planes."""
+    EA (eps + beta eps_t) on both slopes (below ``slack_strain`` the tension-only law's, as
+    there; the :func:`slack_signature` of those segments is returned), the bending moments
+    and the anchor spring in both planes."""
+    slack = 0.0
     for j in range(n):
         sv, sw, strain = segment_3d(q, j, h)
+        rate = 0.0
         if beta != 0.0:
             du = qd[3 * j] - (qd[3 * j - 3] if j > 0 else 0.0)
             dv = qd[3 * j + 1] - (qd[3 * j - 2] if j > 0 else 0.0)
             dw = qd[3 * j + 2] - (qd[3 * j - 1] if j > 0 else 0.0)
-            strain += beta * (du / h + sv * dv / h + sw * dw / h)
-        axial = ea * strain
+            rate = beta * (du / h + sv * dv / h + sw * dw / h)
+        if strain < slack_strain and slack_strain > 0.0:  # (never with the linear law)
+            slack += slack_signature(j, n, strain, slack_strain)
+            force, slope = tension_only_force(ea, strain, slack_strain)
+            axial = force + slope * rate
+        else:
+            axial = ea * (strain + rate)
         if j > 0:
             out[3 * j - 3] -= axial
             out[3 * j - 2] -= axial * sv
@@ -426,12 +483,14 @@ def add_section_forces_3d(q: np.ndarray, qd: np.ndarray, n: int, h: float, ea: f
         out[3 * j + 2] += axial * sw
     for plane in (1, 2):  # v, then w: the same stencil, offset by one DOF
         add_bending_3d(q, qd, n, h, ei, k0, beta, out, plane)
+    return slack
 
 
 @njit(cache=True)
 def add_tangent_3d(q: np.ndarray, n: int, h: float, ea: float, ei: float, k0: float,
-                   scale: float, band: np.ndarray) -> None:
-    """band += scale * d(:func:`add_section_forces_3d`)/dq (row-wise band, half-bandwidth 6)."""
+                   scale: float, band: np.ndarray, slack_strain: float = 0.0) -> None:
+    """band += scale * d(:func:`add_section_forces_3d`)/dq (row-wise band, half-bandwidth 6);
+    below ``slack_strain`` as :func:`add_tangent`."""
     g = np.empty(6)
     idx = np.empty(6, dtype=np.int64)
     for j in range(n):
@@ -439,9 +498,17 @@ def add_tangent_3d(q: np.ndarray, n: int, h: float, ea: float, ei: float, k0: fl
         g[0], g[1], g[2], g[3], g[4], g[5] = -1.0, -sv, -sw, 1.0, sv, sw
         for a in range(6):
             idx[a] = 3 * j - 3 + a
-        _add_outer(band, idx, g, scale * ea / h)
+        if strain < slack_strain and slack_strain > 0.0:
+            force, slope = tension_only_force(ea, strain, slack_strain)
+            if slope == 0.0:
+                continue
+            _add_outer(band, idx, g, scale * slope / h)
+            geo = scale * force / h
+        else:
+            _add_outer(band, idx, g, scale * ea / h)
+            geo = scale * ea * strain / h
         for plane in (1, 2):  # geometric stiffness N/h on both transverse blocks
-            add_segment_block_3d(band, j, scale * ea * strain / h, plane)
+            add_segment_block_3d(band, j, geo, plane)
     for plane in (1, 2):
         add_bending_tangent_3d(n, h, ei, k0, scale, band, plane)
 
@@ -575,6 +642,18 @@ def add_transverse_tangent_3d(n: int, h: float, rotary: float, k_top: float, ten
             band[top, bw - 3] += c_k * tension / h
 
 
+def slack_strain(p: TetherParameters) -> float:
+    """The strain delta below which a segment follows the tension-only law
+    (:func:`tension_only_force`), 0 for ``axial_law: linear``: the Euler load of the tendon
+    pinned at both ends over its axial stiffness, delta = pi^2 EI / (L^2 EA) (6.2e-7 for the
+    MIT/NREL benchmark's tendon, 931 N against its 3.83 MN; 1.7e-5 for ``tlp_tendon``), so the
+    force of a segment in the transition never exceeds the Euler load, the most a buckled
+    tube carries."""
+    if p.axial_law != "tension_only":
+        return 0.0
+    return math.pi**2 * p.bending_stiffness / (p.length**2 * p.axial_stiffness)
+
+
 def spatial_dofs(values: np.ndarray) -> np.ndarray:
     """A planar per-DOF array (2N,) (u, v interleaved) as the 3-D one (3N,): w takes v's
     value (the lumped masses, the same in both transverse directions)."""
@@ -597,4 +676,5 @@ def spring_ghost(stiffness: float, ei: float, h: float) -> tuple[float, float]:
 
 
 __all__ = ["Beam", "internal_force", "add_section_forces", "add_tangent", "spatial_dofs",
+           "slack_strain", "tension_only_force",
            "first_axial_omega", "spring_ghost", "HALF_BANDWIDTH"]

@@ -99,10 +99,12 @@ OUT_OF_PLANE_DRIVE = (DRIVE_SWAY, DRIVE_SWAY_RATE, DRIVE_SWAY_ACCELERATION, DRIV
 # whether it was factorised at this step (1; a coupled platform sets 2 once it has condensed
 # it), the end tension, the pitch and its rate, the roll and its rate at the generalized-alpha
 # time. Across steps: the largest compression of a segment averaged over
-# ``LIMIT_AVERAGING_TIME`` [N].
+# ``LIMIT_AVERAGING_TIME`` [N]; the slack segments' signature (:func:`~.beam.slack_signature`,
+# ``axial_law: tension_only``) at the iterate the kept matrix was factorised at.
 (_TRIG_TIME, _TRIG_AGE, _FACTOR_AGE, _FACTOR_TENSION, _PREVIOUS, _KEPT, _FRESH, _TENSION,
- _PITCH_ALPHA, _PITCH_RATE_ALPHA, _ROLL_ALPHA, _ROLL_RATE_ALPHA, _BUCKLING) = range(13)
-CLOCK_ENTRIES = 13
+ _PITCH_ALPHA, _PITCH_RATE_ALPHA, _ROLL_ALPHA, _ROLL_RATE_ALPHA, _BUCKLING,
+ _FACTOR_SLACK) = range(14)
+CLOCK_ENTRIES = 14
 # Entries of ``Scratch.top``: pitch and pitch rate of the platform now, the force of the
 # connector on the tendon's top node (axial u along z, transverse v along x, w along y) at the
 # last step [N], roll and roll rate now.
@@ -155,6 +157,9 @@ class Tether(NamedTuple):
     planes: tuple = (1,)   # offsets of the transverse DOFs in a node: (1,) planar (v), (1, 2)
     #                        in 3-D (v, w); its length is part of the compiled type
     top_w0: float = 0.0    # neutral position of the top connector, out of plane [m]
+    slack_strain: float = 0.0  # axial_law tension_only: the strain delta = P_E / EA below
+    #                            which the tension-only law holds (0: the linear law;
+    #                            :func:`~.beam.tension_only_force`)
 
 
 @njit(cache=True, inline="always")
@@ -406,16 +411,19 @@ def _slopes_3d(q: np.ndarray, i: int, n: int, h: float) -> tuple[float, float]:
 @njit(cache=True, fastmath=FAST)
 def residual(tether: Tether, kin: np.ndarray, q: np.ndarray, qd: np.ndarray, qdd: np.ndarray,
              tension: float, pitch: float, pitch_rate: float, out: np.ndarray,
-             roll: float = 0.0, roll_rate: float = 0.0) -> None:
+             roll: float = 0.0, roll_rate: float = 0.0) -> float:
     """out = M qdd + f_int(q) + f_damp(q, qd) - f_ext(q, qd, qdd) [N]; ``kin[4]`` gets the
     relative velocities (in 3-D ``kin[4]`` and ``kin[7]``, along x and y). In ``motion`` the
-    end tension is not applied (the top is held)."""
+    end tension is not applied (the top is held). Returns the slack segments' signature
+    (:func:`~.beam.slack_signature`; 0 when none is slack or the law is linear)."""
     n, h, dims = tether.n, tether.h, tether_dims(tether)
     out[:] = 0.0
     if dims == 3:
-        add_section_forces_3d(q, qd, n, h, tether.ea, tether.ei, tether.k0, tether.damping, out)
+        slack = add_section_forces_3d(q, qd, n, h, tether.ea, tether.ei, tether.k0,
+                                      tether.damping, out, tether.slack_strain)
     else:
-        add_section_forces(q, qd, n, h, tether.ea, tether.ei, tether.k0, tether.damping, out)
+        slack = add_section_forces(q, qd, n, h, tether.ea, tether.ei, tether.k0, tether.damping,
+                                   out, tether.slack_strain)
     for k in range(dims * n):
         out[k] += tether.mass[k] * qdd[k] - tether.load[k]
     if dims == 3:
@@ -433,7 +441,7 @@ def residual(tether: Tether, kin: np.ndarray, q: np.ndarray, qd: np.ndarray, qdd
         add_end_tension(q, n, h, tension, tether.follower, out)
     if dims == 3:
         _fluid_load_3d(tether, kin, q, qd, qdd, out)
-        return
+        return slack
     drag, inertia, added = tether.drag, tether.inertia, tether.added
     for i in range(1, n + 1):
         c = i - 1
@@ -449,6 +457,7 @@ def residual(tether: Tether, kin: np.ndarray, q: np.ndarray, qd: np.ndarray, qdd
         out[2 * i - 1] -= morison_load(kin[0, c], kin[1, c], kin[2, c], kin[3, c], qd[2 * i - 2],
                                        qd[2 * i - 1], qdd[2 * i - 2], qdd[2 * i - 1], s,
                                        drag[c], inertia[c], added[c])
+    return slack
 
 
 @njit(cache=True, fastmath=FAST)
@@ -524,9 +533,11 @@ def iteration_matrix(tether: Tether, kin: np.ndarray, q: np.ndarray, tension: fl
     band[:, :] = 0.0
     stiffness = c_k + c_c * tether.damping  # Kelvin-Voigt: d/dqd of the damping is beta K
     if stiffness != 0.0 and dims == 3:
-        add_tangent_3d(q, n, h, tether.ea, tether.ei, tether.k0, stiffness, band)
+        add_tangent_3d(q, n, h, tether.ea, tether.ei, tether.k0, stiffness, band,
+                       tether.slack_strain)
     elif stiffness != 0.0:
-        add_tangent(q, n, h, tether.ea, tether.ei, tether.k0, stiffness, band)
+        add_tangent(q, n, h, tether.ea, tether.ei, tether.k0, stiffness, band,
+                    tether.slack_strain)
     if dims == 3:
         k_top = tether.k_top if tether.motion else 0.0
         add_transverse_tangent_3d(n, h, tether.rotary, k_top, tension,
@@ -581,20 +592,20 @@ def check_and_profile(tether: Tether, scratch: Scratch, q: np.ndarray, pitch: fl
     about a tensile mean, pass; a compression that lasts, or rings about a compressive mean,
     stops the run within about tau P_E / P. (``dt`` = 0: no time passes, no mean updated.)
 
+    ``Tether.slack_strain`` > 0 (``axial_law: tension_only``): a slack segment carries no axial
+    force, so no guard on compression; its strain is max(eps, 0) (a slack segment's shorter
+    chord is its lateral waviness, no fibre's strain) in the stresses and the strain check; the
+    strain and displacement checks stay.
+
     A tendon in 3-D (:func:`_check_and_profile_3d`): the same with the resultant curvature.
     """
     if tether_dims(tether) == 3:
         return _check_and_profile_3d(tether, scratch, q, pitch, scratch.top[_ROLL], dt)
     n, h, limits = tether.n, tether.h, tether.limits
-    e = tether.youngs_modulus
     max_strain, max_comp = limits[LIMIT_STRAIN], limits[LIMIT_COMPRESSION]
     half_d, ghost = limits[LIMIT_HALF_DIAMETER], limits[LIMIT_GHOST]
     tau = limits[LIMIT_AVERAGING_TIME]
-    euler_guard = tau == 0.0
-    axial, bending, total = scratch.profile[0], scratch.profile[1], scratch.profile[2]
-    util = scratch.profile[3]
-    check, inner = tether.check, tether.check_inner
-    half = half_d * e
+    euler_guard = tau == 0.0 and tether.slack_strain == 0.0
     prev = 0.0
     code = 0
     largest = -math.inf  # the largest compression of a segment [N] (< 0: all in tension)
@@ -603,25 +614,17 @@ def check_and_profile(tether: Tether, scratch: Scratch, q: np.ndarray, pitch: fl
         vj = q[2 * j - 1] if j > 0 else 0.0
         vm = q[2 * j - 3] if j > 1 else (0.0 if j == 1 else ghost * q[1])
         curv = abs(q[2 * j + 1] - 2.0 * vj + vm) / (h * h)
-        strain = abs(eps) if j == 0 else 0.5 * (abs(prev) + abs(eps))
         largest = max(largest, -tether.ea * eps)
-        if code == 0 and euler_guard and tether.ea * eps < -max_comp:
-            code = BUCKLED
-        elif code == 0 and (strain + half_d * curv > max_strain or abs(eps) > max_strain):
-            code = OVERSTRAINED
-        axial[j] = e * eps if j == 0 else 0.5 * e * (prev + eps)
-        bending[j] = half * curv
-        total[j] = abs(axial[j]) + bending[j]
-        util[j] = node_von_mises_squared(check, inner, j, axial[j], bending[j])
+        eps = _carried(tether, eps)
+        code = _check_segment(tether, code, j, prev, eps, curv, euler_guard, max_strain,
+                              max_comp, half_d)
+        _node_stress(tether, scratch, j, prev, eps, curv)
         prev = eps
     curv = abs(top_bend(tether, q, pitch)) / (h * h)
     if code == 0 and tether.motion and abs(prev) + half_d * curv > max_strain:
         code = OVERSTRAINED
-    axial[n] = e * prev
-    bending[n] = half * curv
-    total[n] = abs(axial[n]) + bending[n]
-    util[n] = node_von_mises_squared(check, inner, n, axial[n], bending[n])
-    if (not euler_guard and dt > 0.0
+    _node_stress(tether, scratch, n, prev, 0.0, curv)
+    if (tau != 0.0 and tether.slack_strain == 0.0 and dt > 0.0
             and _averaged_compression(scratch, largest, tau, dt) > max_comp):
         code = BUCKLED  # the compression's own failure, before the strain it causes
     if code == 0:
@@ -629,6 +632,50 @@ def check_and_profile(tether: Tether, scratch: Scratch, q: np.ndarray, pitch: fl
             if abs(q[2 * i + 1]) > limits[LIMIT_DISPLACEMENT]:
                 return TOO_LARGE
     return code
+
+
+@njit(cache=True, inline="always")
+def _carried(tether: Tether, eps: float) -> float:
+    """The fibre strain of a segment of strain ``eps``: max(eps, 0) under ``tension_only``,
+    else eps."""
+    return max(eps, 0.0) if tether.slack_strain > 0.0 else eps
+
+
+@njit(cache=True, inline="always")
+def _check_segment(tether: Tether, code: int, j: int, prev: float, eps: float, curv: float,
+                   euler_guard: bool, max_strain: float, max_comp: float, half_d: float) -> int:
+    """``code``, or the first failure of segment ``j`` (strain ``eps``; ``prev`` the one
+    below) and node ``j`` (curvature ``curv`` [1/m]): beyond the Euler load (the Euler guard),
+    or the strain limit."""
+    if code != 0:
+        return code
+    strain = abs(eps) if j == 0 else 0.5 * (abs(prev) + abs(eps))
+    if euler_guard and tether.ea * eps < -max_comp:
+        return BUCKLED
+    if strain + half_d * curv > max_strain or abs(eps) > max_strain:
+        return OVERSTRAINED
+    return 0
+
+
+@njit(cache=True, inline="always")
+def _node_stress(tether: Tether, scratch: Scratch, j: int, below: float, above: float,
+                 curv: float) -> None:
+    """``scratch.profile[:, j]`` at node ``j`` of ``n``: the axial stress E eps of its segment
+    (``above`` at the anchor, ``below`` at the top, their mean inside), the bending stress
+    E D_o/2 ``curv``, their total and the code check's squared von Mises."""
+    e, n = tether.youngs_modulus, tether.n
+    half = tether.limits[LIMIT_HALF_DIAMETER] * e
+    axial = scratch.profile[0]
+    if j == 0:
+        axial[j] = e * above
+    elif j == n:
+        axial[j] = e * below
+    else:
+        axial[j] = 0.5 * e * (below + above)
+    scratch.profile[1, j] = half * curv
+    scratch.profile[2, j] = abs(axial[j]) + scratch.profile[1, j]
+    scratch.profile[3, j] = node_von_mises_squared(tether.check, tether.check_inner, j,
+                                                   axial[j], scratch.profile[1, j])
 
 
 @njit(cache=True)
@@ -650,15 +697,10 @@ def _check_and_profile_3d(tether: Tether, scratch: Scratch, q: np.ndarray, pitch
     Mises takes that bending stress as the planar one does), the displacement limit on
     sqrt(v^2 + w^2)."""
     n, h, limits = tether.n, tether.h, tether.limits
-    e = tether.youngs_modulus
     max_strain, max_comp = limits[LIMIT_STRAIN], limits[LIMIT_COMPRESSION]
     half_d, ghost = limits[LIMIT_HALF_DIAMETER], limits[LIMIT_GHOST]
-    axial, bending, total = scratch.profile[0], scratch.profile[1], scratch.profile[2]
-    util = scratch.profile[3]
-    check, inner = tether.check, tether.check_inner
     tau = limits[LIMIT_AVERAGING_TIME]
-    euler_guard = tau == 0.0
-    half = half_d * e
+    euler_guard = tau == 0.0 and tether.slack_strain == 0.0
     prev = 0.0
     code = 0
     largest = -math.inf  # the largest compression of a segment [N] (< 0: all in tension)
@@ -673,26 +715,18 @@ def _check_and_profile_3d(tether: Tether, scratch: Scratch, q: np.ndarray, pitch
             cv += ghost * q[1]
             cw += ghost * q[2]
         curv = math.sqrt(cv * cv + cw * cw) / (h * h)
-        strain = abs(eps) if j == 0 else 0.5 * (abs(prev) + abs(eps))
         largest = max(largest, -tether.ea * eps)
-        if code == 0 and euler_guard and tether.ea * eps < -max_comp:
-            code = BUCKLED
-        elif code == 0 and (strain + half_d * curv > max_strain or abs(eps) > max_strain):
-            code = OVERSTRAINED
-        axial[j] = e * eps if j == 0 else 0.5 * e * (prev + eps)
-        bending[j] = half * curv
-        total[j] = abs(axial[j]) + bending[j]
-        util[j] = node_von_mises_squared(check, inner, j, axial[j], bending[j])
+        eps = _carried(tether, eps)
+        code = _check_segment(tether, code, j, prev, eps, curv, euler_guard, max_strain,
+                              max_comp, half_d)
+        _node_stress(tether, scratch, j, prev, eps, curv)
         prev = eps
     bx, by = top_bends_3d(tether, q, pitch, roll)
     curv = math.sqrt(bx * bx + by * by) / (h * h)
     if code == 0 and tether.motion and abs(prev) + half_d * curv > max_strain:
         code = OVERSTRAINED
-    axial[n] = e * prev
-    bending[n] = half * curv
-    total[n] = abs(axial[n]) + bending[n]
-    util[n] = node_von_mises_squared(check, inner, n, axial[n], bending[n])
-    if (not euler_guard and dt > 0.0
+    _node_stress(tether, scratch, n, prev, 0.0, curv)
+    if (tau != 0.0 and tether.slack_strain == 0.0 and dt > 0.0
             and _averaged_compression(scratch, largest, tau, dt) > max_comp):
         code = BUCKLED
     if code == 0:
@@ -1044,12 +1078,16 @@ def newton_iteration(tether: Tether, scheme: Scheme, scratch: Scratch, q: np.nda
         qa[k] = (1.0 - af) * (q_pred[k] + bdt2 * a_new[k]) + af * q[k]
         va[k] = (1.0 - af) * (v_pred[k] + gdt * a_new[k]) + af * qd[k]
         aa[k] = (1.0 - am) * a_new[k] + am * qdd[k]
-    residual(tether, scratch.kin, qa, va, aa, tension, clock[_PITCH_ALPHA],
-             clock[_PITCH_RATE_ALPHA], res, clock[_ROLL_ALPHA], clock[_ROLL_RATE_ALPHA])
+    slack = residual(tether, scratch.kin, qa, va, aa, tension, clock[_PITCH_ALPHA],
+                     clock[_PITCH_RATE_ALPHA], res, clock[_ROLL_ALPHA], clock[_ROLL_RATE_ALPHA])
     for k in range(first, dof):
         top[_REACTION_U + k - first] = res[k]
         res[k] = 0.0
-    if clock[_KEPT] == 0.0 or (clock[_FRESH] == 0.0 and it > SLOW_ITERATIONS):
+    # a segment gone slack or taut since the factorisation: its axial stiffness EA/h, 10^3-10^5
+    # times a step's inertia c_m m, is in the kept matrix but not in the residual (or the
+    # reverse), and the modified Newton would crawl; refactorise at this iterate
+    if (clock[_KEPT] == 0.0 or (clock[_FRESH] == 0.0 and it > SLOW_ITERATIONS)
+            or slack != clock[_FACTOR_SLACK]):
         iteration_matrix(tether, scratch.kin, qa, tension, 1.0 - am, (1.0 - af) * gdt,
                          (1.0 - af) * bdt2, scratch.band, scratch.coupling)
         if not band_lu(scratch.band):
@@ -1059,6 +1097,7 @@ def newton_iteration(tether: Tether, scheme: Scheme, scratch: Scratch, q: np.nda
         clock[_FRESH] = 1.0
         clock[_FACTOR_AGE] = 0.0
         clock[_FACTOR_TENSION] = tension
+        clock[_FACTOR_SLACK] = slack
     largest = _correction(tether, scratch.band, res, a_new, first)
     if not math.isfinite(largest):
         clock[_FACTOR_AGE] = -1.0

@@ -10,6 +10,8 @@ File format (``config/mit_nrel_tlp_benchmark_layout.yaml``)::
     hull: file_hull.yaml        # the rigid platform of ``platform: coupled`` (model/hull.py)
     hydrodynamics: file.npz     # optional: the coupled hull's panel data (model/panel_hull.py)
     second_order_loads: false   # with them: the sum-frequency wave loads too (default false)
+    axial_law: tension_only     # the base's axial_law unless --set gives one (the default:
+                                # a whole platform's tendon may go slack and snap)
     failures:                   # optional (coupled): tendons that break (model/failure.py)
       - {tendon: bow_1, time: 100.0}            # at 100 s
       - {tendon: stern_1, tension: 8.0e6}       # when its top tension first exceeds 8 MN
@@ -60,7 +62,10 @@ MAX_RADIUS = 500.0
 #: Most tendons of a layout (a TLP has 4 to 16; each is a stepper and its topics).
 MAX_TENDONS = 64
 _KEYS = {"name", "source", "notes", "base", "platform_rao", "platform", "hull", "tendons",
-         "hydrodynamics", "second_order_loads", "failures"}
+         "hydrodynamics", "second_order_loads", "failures", "axial_law"}
+#: A layout's ``axial_law`` when its file gives none: a slack tendon is an event of a whole
+#: platform's response (the run goes on through it and reports it, :mod:`.slack`).
+LAYOUT_AXIAL_LAW = "tension_only"
 _TENDON_KEYS = {"name", "x", "y", "overrides"}
 
 
@@ -126,6 +131,11 @@ class Layout:
             if not isinstance(value, str):
                 raise ParameterError(f"{where}: '{key}' must be text (a name or a file)")
         base_changes = dict(changes or {})
+        law = data.get("axial_law", LAYOUT_AXIAL_LAW)
+        if law not in SPEC_BY_NAME["axial_law"].choices:
+            raise ParameterError(f"{where}: axial_law = {law!r}; allowed: "
+                                 + ", ".join(SPEC_BY_NAME["axial_law"].choices))
+        base_changes.setdefault("axial_law", law)
         folder = path.parent  # the files a layout names are relative to it
         if data.get("platform_rao"):
             base_changes.setdefault("rao_file",

@@ -161,6 +161,13 @@ SPECS: tuple[Spec, ...] = (
          "over the first buckling mode's time scale (L/pi)^2 sqrt(m/EI) beyond it (the brief "
          "compressive axial waves of an impulsive start pass)",
          default="euler", choices=("euler", "averaged")),
+    Spec("axial_law", str, "-",
+         "The axial force of a segment: 'linear', EA eps in tension and compression (the "
+         "paper's; a compression beyond the Euler load stops the run, buckling_guard); "
+         "'tension_only', EA max(eps, 0): a slack segment carries none (it buckles at "
+         "pi^2 EI/L^2, kN against the MN of its tension) and the run goes on through the slack "
+         "and the snap that follows",
+         default="linear", choices=("linear", "tension_only")),
     # (the pressure-aware code check: model/code_check.py names the basis of each)
     Spec("poissons_ratio", float, "-",
          "Poisson's ratio nu of the tendon material (steel 0.3): the pressure's effect on the "
@@ -401,6 +408,7 @@ class TetherParameters:
     tension_direction: str = _default("tension_direction")
     structural_damping_ratio: float = _default("structural_damping_ratio")
     buckling_guard: str = _default("buckling_guard")
+    axial_law: str = _default("axial_law")
     poissons_ratio: float = _default("poissons_ratio")
     internal_pressure: float = _default("internal_pressure")
     flooded: bool = _default("flooded")

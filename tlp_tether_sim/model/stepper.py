@@ -36,7 +36,7 @@ import numpy as np
 
 from .._threads import single_blas
 from . import kernels
-from .beam import Beam, spatial_dofs
+from .beam import Beam, slack_strain, spatial_dofs
 from .boundary import MotionSource, TopBoundary
 from .budget import check_memory, describe, stepper_bytes
 from .code_check import CodeCheck
@@ -591,7 +591,7 @@ class Stepper:
             b.top_ghost_ratio, top_u0, top_v0, mass, load, b.drag, b.inertia, b.added,
             b.axial_inertia, b.axial_added, p.youngs_modulus, p.outer_diameter, b.ghost_ratio,
             limits, check.table, check.scale, check.inner_ratio, kernels.planes_of(self.dims),
-            top_w0)
+            top_w0, slack_strain(p))
 
     def current_drag(self) -> np.ndarray:
         """Drag of the steady current on the tether at rest, per node, shape (N,) [N]."""

@@ -71,6 +71,7 @@ from ..model.hull import Hull
 from ..model.layout import PLATFORMS, SHARED, Layout
 from ..model.node_parameters import node_parameters
 from ..model.rigid_motion import quaternion
+from ..model.slack import feed_slack, slack_counters, slack_values
 from ..model.stepper import COLUMN
 from ..model.tendon_set import SetRecords, TendonSet
 from .markers import PlatformMarkers
@@ -233,6 +234,7 @@ class LayoutSimulator(PacedNode):
         """A streaming rainflow counter at every section of every tendon, and its live rate."""
         self._damage = {t.name: DamageRate(fatigue_counter(t.params))
                         for t in self.layout.tendons}
+        self._slack = slack_counters(self.layout.names, self.tendons.steppers)
 
     def _no_extremes(self) -> dict[str, dict[str, float]]:
         """Each tendon's largest utilisation and least effective tension [N], none yet."""
@@ -277,6 +279,7 @@ class LayoutSimulator(PacedNode):
         broken = ts.broken
         if broken:  # the remaining tendons' peaks since the first break
             self._since_break = min(when for when, _ in broken.values())
+        feed_slack(self._slack, {n: r for n, r in block.tendons.items() if n not in broken})
         for name, rec in block.tendons.items():
             if self._since_break < math.inf:
                 after = rec[:, COLUMN["time"]] > self._since_break
@@ -464,6 +467,7 @@ class LayoutSimulator(PacedNode):
                 "peak_utilisation": f"{r['utilisation']:.4g}",
                 "min_effective_tension_since_start_n": f"{r['min_tension']:.6g}",
                 "newton_iterations_per_step": f"{s.iterations / max(s.steps, 1):.3g}",
+                **slack_values(self._slack[t.name].report(self.tendons.time)),
                 **damage_values(self._damage[t.name], s.beam.x),
                 **({} if self.motion else {
                     "tension_command_n": f"{self.commands[t.name]:.6g}"}),
