@@ -1,12 +1,15 @@
-"""Cost of a tendon failure in the coupled step, against the same layout intact, in one run.
+"""Cost of a tendon failure and of the axial law in the coupled step, against the same layout
+intact, in one run.
 
     python bench/bench_failure.py [--layout FILE] [--duration 40] [--repeats 3]
 
 Three cases of the same coupled layout in its shipped sea, interleaved ``repeats`` times (the
 fastest of each kept): intact; armed (a failure due after the run and an overload never
 reached: every step checks them, nothing breaks); and ``bow_1`` broken at the start (the
-hull and seven tendons stepped, the broken one's released force). Prints the cost per step
-and each case's ratio to the intact one.
+hull and seven tendons stepped, the broken one's released force); and the intact layout with
+``axial_law: linear`` against the file's ``tension_only`` (no tendon slack in this sea: the
+same numbers bit for bit, so the ratio is the law's own cost). Prints the cost per step and
+each case's ratio to the intact one.
 
 Not a test: read the ratios of one run (the machine may be shared).
 """
@@ -33,9 +36,10 @@ def main() -> None:
     cases = {"intact": (), "armed": (Failure("bow_1", time=1e6), Failure("stern_1", tension=1e12)),
              "bow_1 broken": (Failure("bow_1", time=0.0),)}
     sets = {name: TendonSet(layout, failures=f) for name, f in cases.items()}
+    sets["linear law"] = TendonSet(Layout.load(args.layout, {"axial_law": "linear"}))
     for s in sets.values():  # compiled and warm
         s.advance(5)
-    best = {name: float("inf") for name in cases}
+    best = {name: float("inf") for name in sets}
     for _ in range(args.repeats):
         for name, s in sets.items():
             s.reset()

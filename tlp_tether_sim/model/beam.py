@@ -239,6 +239,30 @@ def tension_only_force(ea: float, strain: float, slack_strain: float) -> tuple[f
     return ea * x * x / (4.0 * slack_strain), ea * x / (2.0 * slack_strain)
 
 
+@njit(cache=True, inline="always")
+def _axial_force(ea: float, strain: float, rate: float, j: int, n: int,
+                 slack_strain: float) -> tuple[float, float]:
+    """(force [N], :func:`slack_signature`) of segment ``j`` of ``n`` at ``strain`` and
+    Kelvin-Voigt ``rate`` beta eps_t: EA (eps + rate), or below ``slack_strain`` (never with
+    the linear law) N(eps) + N'(eps) rate of :func:`tension_only_force`."""
+    if strain < slack_strain and slack_strain > 0.0:
+        force, slope = tension_only_force(ea, strain, slack_strain)
+        return force + slope * rate, slack_signature(j, n, strain, slack_strain)
+    return ea * (strain + rate), 0.0
+
+
+@njit(cache=True, inline="always")
+def _axial_tangent(ea: float, strain: float, slack_strain: float, scale: float,
+                   h: float) -> tuple[float, float]:
+    """(scale N'/h, scale N/h) of a segment at ``strain``: its material and geometric stiffness
+    in the tangent, EA and EA eps, or below ``slack_strain`` the tension-only law's
+    (:func:`tension_only_force`; 0 and 0 when slack)."""
+    if strain < slack_strain and slack_strain > 0.0:
+        force, slope = tension_only_force(ea, strain, slack_strain)
+        return scale * slope / h, scale * force / h
+    return scale * ea / h, scale * ea * strain / h
+
+
 @njit(cache=True)
 def _add_outer(band: np.ndarray, idx: np.ndarray, w: np.ndarray, c: float) -> None:
     """band[idx, idx] += c w w^T, skipping the fixed anchor DOFs (idx < 0)."""
@@ -279,12 +303,8 @@ def add_section_forces(q: np.ndarray, qd: np.ndarray, n: int, h: float, ea: floa
             duj = qd[2 * j - 2] if j > 0 else 0.0
             dvj = qd[2 * j - 1] if j > 0 else 0.0
             rate = beta * ((qd[2 * j] - duj) / h + s * (qd[2 * j + 1] - dvj) / h)
-        if strain < slack_strain and slack_strain > 0.0:  # (never with the linear law)
-            slack += slack_signature(j, n, strain, slack_strain)
-            force, slope = tension_only_force(ea, strain, slack_strain)
-            axial = force + slope * rate
-        else:
-            axial = ea * (strain + rate)
+        axial, signature = _axial_force(ea, strain, rate, j, n, slack_strain)
+        slack += signature
         if j > 0:
             out[2 * j - 2] -= axial
             out[2 * j - 1] -= axial * s
@@ -318,16 +338,11 @@ def add_tangent(q: np.ndarray, n: int, h: float, ea: float, ei: float, k0: float
         s, strain = _segment(q, j, h)
         g[0], g[1], g[2], g[3] = -1.0, -s, 1.0, s
         idx[0], idx[1], idx[2], idx[3] = 2 * j - 2, 2 * j - 1, 2 * j, 2 * j + 1
-        if strain < slack_strain and slack_strain > 0.0:
-            force, slope = tension_only_force(ea, strain, slack_strain)
-            if slope == 0.0:
-                continue
-            _add_outer(band, idx, g, scale * slope / h)
-            geo = scale * force / h
-        else:
-            _add_outer(band, idx, g, scale * ea / h)
-            # geometric stiffness N/h on the v-v block
-            geo = scale * ea * strain / h
+        material, geo = _axial_tangent(ea, strain, slack_strain, scale, h)
+        if material == 0.0:  # slack
+            continue
+        _add_outer(band, idx, g, material)
+        # geometric stiffness N/h on the v-v block
         band[2 * j + 1, bw] += geo
         if j > 0:
             band[2 * j - 1, bw] += geo
@@ -468,12 +483,8 @@ def add_section_forces_3d(q: np.ndarray, qd: np.ndarray, n: int, h: float, ea: f
             dv = qd[3 * j + 1] - (qd[3 * j - 2] if j > 0 else 0.0)
             dw = qd[3 * j + 2] - (qd[3 * j - 1] if j > 0 else 0.0)
             rate = beta * (du / h + sv * dv / h + sw * dw / h)
-        if strain < slack_strain and slack_strain > 0.0:  # (never with the linear law)
-            slack += slack_signature(j, n, strain, slack_strain)
-            force, slope = tension_only_force(ea, strain, slack_strain)
-            axial = force + slope * rate
-        else:
-            axial = ea * (strain + rate)
+        axial, signature = _axial_force(ea, strain, rate, j, n, slack_strain)
+        slack += signature
         if j > 0:
             out[3 * j - 3] -= axial
             out[3 * j - 2] -= axial * sv
@@ -498,15 +509,10 @@ def add_tangent_3d(q: np.ndarray, n: int, h: float, ea: float, ei: float, k0: fl
         g[0], g[1], g[2], g[3], g[4], g[5] = -1.0, -sv, -sw, 1.0, sv, sw
         for a in range(6):
             idx[a] = 3 * j - 3 + a
-        if strain < slack_strain and slack_strain > 0.0:
-            force, slope = tension_only_force(ea, strain, slack_strain)
-            if slope == 0.0:
-                continue
-            _add_outer(band, idx, g, scale * slope / h)
-            geo = scale * force / h
-        else:
-            _add_outer(band, idx, g, scale * ea / h)
-            geo = scale * ea * strain / h
+        material, geo = _axial_tangent(ea, strain, slack_strain, scale, h)
+        if material == 0.0:  # slack
+            continue
+        _add_outer(band, idx, g, material)
         for plane in (1, 2):  # geometric stiffness N/h on both transverse blocks
             add_segment_block_3d(band, j, geo, plane)
     for plane in (1, 2):
