@@ -111,7 +111,7 @@ def test_simulate_harmonic_law_and_fatigue_at_the_most_loaded_section(tmp_path):
 @pytest.mark.parametrize("argv,words", [
     (["simulate", "--duration", "-5"], "argument --duration: -5 is outside (0, inf)"),
     (["simulate", "--duration", "0"], "argument --duration: 0 is outside (0, inf)"),
-    (["simulate", "--duration", "inf"], "argument --duration: inf is outside"),
+    (["simulate", "--duration", "inf"], "argument --duration: inf is not a finite number"),
     (["simulate", "--duration", "1", "--every", "0"], "argument --every: 0 is outside [1, inf)"),
     (["simulate", "--duration", "1", "--every", "-1"], "argument --every: -1 is outside [1, inf)"),
     (["simulate", "--duration", "1", "--set", "tension=.inf"],

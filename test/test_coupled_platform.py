@@ -12,9 +12,10 @@ import numpy as np
 import pytest
 import yaml
 
-from tlp_tether_sim.model.coupled_platform import (PLATFORM_COLUMNS, PLATFORM_DOFS, layout_tendons,
+from tlp_tether_sim.model.coupled_platform import (PLATFORM_COLUMNS, PLATFORM_DOFS,
+                                                   dynamic_stiffness, layout_tendons,
                                                    platform_modes, tendon_lateral_stiffness)
-from tlp_tether_sim.model.hull import PLANAR, Hull
+from tlp_tether_sim.model.hull import PLANAR, Hull, coupled_modes
 from tlp_tether_sim.model.layout import Layout
 from tlp_tether_sim.model.presets import config_dir, load_preset
 from tlp_tether_sim.model.statics import static_axial_force
@@ -207,3 +208,30 @@ def test_coupled_tendons_at_the_same_x_respond_alike_and_fore_and_aft_differ():
     stern = t["stern_1"].tension - t["port_1"].tension
     assert np.corrcoef(bow, stern)[0, 1] < -0.9
     assert result.platform.shape == (1500, len(PLATFORM_COLUMNS))
+
+
+def test_modes_of_an_asymmetric_layout_are_named_by_energy_and_are_fixed_points(tmp_path):
+    """One 200 m tendon among 260 m ones (its connector 60 m deeper) couples sway, roll and
+    yaw: the mode dominated by yaw in radians was named roll by its largest component (metres
+    and radians mixed), and the yaw period's fixed point was lost between the two names."""
+    spokes = [{"name": f"t{i}", "x": x, "y": y} for i, (x, y) in
+              enumerate([(27.0, 0.0), (-27.0, 0.0), (0.0, 27.0), (0.0, -27.0)])]
+    spokes[0]["overrides"] = {"length": 200.0}
+    path = tmp_path / "spokes.yaml"
+    path.write_text(yaml.safe_dump({"name": "spokes", "base": "tlp_tendon", "platform": "coupled",
+                                    "hull": "mit_nrel_tlp_hull.yaml", "tendons": spokes}))
+    layout = Layout.load(path, {"tension": 7.833e6, "nodes": 20})
+    hull = Hull.load(layout.hull)
+    modes = platform_modes(hull, layout)
+    assert np.all(np.isfinite(modes.periods)), modes.periods
+    mass = hull.mass_matrix() + hull.added_mass()
+    for j in range(6):  # each period a fixed point: the mode named j at its own frequency
+        w = 2.0 * math.pi / modes.periods[j]
+        periods, shapes = coupled_modes(mass, hull.hydrostatic_stiffness()
+                                        + dynamic_stiffness(layout, w, {}))
+        assert periods[j] == pytest.approx(modes.periods[j], rel=1e-6), PLATFORM_DOFS[j]
+        energy = shapes[:, j] ** 2 * np.diag(mass)
+        assert np.argmax(energy) == j, (PLATFORM_DOFS[j], energy / energy.sum())
+    # yaw: the tendons' lateral springs T/L at r = 27 m against the hull's yaw inertia, with
+    # the tendons' mass (a third of it quasi-statically) lengthening it
+    assert 12.0 < modes.quasi_static_periods[5] < modes.periods[5] < 20.0

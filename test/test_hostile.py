@@ -285,7 +285,7 @@ def test_geometry_must_be_finite_and_a_missing_current_table_is_refused_at_load(
     hull = config_dir() / "mit_nrel_tlp_hull.yaml"
     code, _, err = run("platform-rao", hull, "--x", "nan", "--z", "-55", "--hs", "6", "--tp",
                        "10", "--out", tmp_path / "r.yaml")
-    assert code == 2 and "argument --x: nan is outside" in err and "Traceback" not in err
+    refused((code, _, err), "argument --x: nan is not a finite number")
     assert not (tmp_path / "r.yaml").exists()
     with pytest.raises(ParameterError, match=r"'current_table' = '/nonexistent/c.yaml': cannot "
                                              r"read it"):
@@ -435,7 +435,9 @@ def test_a_recorder_flush_period_out_of_range_is_one_line_and_exit_2(tmp_path):
     ("sound", None),
     ("one tendon", "the 1 tendons' pretension carries 25 % of the hull's excess buoyancy"),
     ("500 m out", "tendon t0 at (500, 0) m is 473 m outside the hull's fairleads"),
-    ("overridden length", "tendon t0's connector is at z = -115 m, the others' at -55 m"),
+    # one 200 m tendon (its connector 60 m deeper) is a sound platform with a coupled
+    # sway-roll-yaw mode, not a failure (test_coupled_platform: its modes by energy)
+    ("overridden length", None),
 ])
 def test_layouts_whose_statics_fail_exit_3_naming_the_tendon(tmp_path, case, words):
     tendons = {"sound": SPOKES, "one tendon": SPOKES[:1],
@@ -644,3 +646,13 @@ def test_exit_codes_are_documented():
     for code in (cli.EXIT_OK, cli.EXIT_INTERNAL, cli.EXIT_BAD_INPUT, cli.EXIT_DIVERGED):
         assert f"| {code} |" in text, code
     assert "TLP_TETHER_SIM_MEMORY_BUDGET" in text and cli.TRACEBACK_VARIABLE in text
+
+
+@pytest.mark.parametrize("args,words", [
+    (["platform-rao", "mit_nrel_tlp_hull.yaml", "--x", "nan", "--hs", "2", "--tp", "8",
+      "--out", "x.csv"], "argument --x: nan is not a finite number"),
+    (["layout", "--duration", "-1"], "argument --duration: -1 is outside (0, inf)"),
+    (["modes", "--no-such-option"], "unrecognized arguments: --no-such-option"),
+])
+def test_a_bad_option_is_one_line_not_the_usage_block(args, words):
+    refused(run(*args, timeout=60), words)

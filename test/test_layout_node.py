@@ -39,7 +39,7 @@ def make(context, **params):
 
 def test_every_tendon_publishes_and_the_summary_and_platform_pose_follow():
     topics = {ifc.tendon_topic(n, t): m for n in NAMES for t, m in PER_TENDON.items()}
-    topics.update({ifc.TENDONS_SUMMARY: DiagnosticStatus, ifc.TENDONS_MIN_TENSION: Float64,
+    topics.update({ifc.TENDONS_SUMMARY: DiagnosticArray, ifc.TENDONS_MIN_TENSION: Float64,
                    ifc.TENDONS_MAX_UTILISATION: Float64, ifc.PLATFORM_POSE: PoseStamped,
                    ifc.DIAGNOSTICS: DiagnosticArray, ifc.TENDONS_MARKERS: MarkerArray})
     with ros_context() as (ctx, ex):
@@ -50,8 +50,10 @@ def test_every_tendon_publishes_and_the_summary_and_platform_pose_follow():
         assert spin_until(ex, lambda: all(len(m) > 5 for m in probe.msgs.values()), 60), {
             t: len(m) for t, m in probe.msgs.items() if len(m) <= 5}
         # every tendon's tension, at the summary's stamps, and the summary's minimum among them
-        summary = probe.last(ifc.TENDONS_SUMMARY)
+        array = probe.last(ifc.TENDONS_SUMMARY)
+        summary, = array.status
         values = {kv.key: kv.value for kv in summary.values}
+        assert from_msg(array.header.stamp) == pytest.approx(float(values["time_s"]), abs=1e-9)
         assert values["most_loaded"] in NAMES and values["least_tensioned"] in NAMES
         tensions = {n: probe.last(ifc.tendon_topic(n, ifc.TENSION)).data for n in NAMES}
         assert all(2e6 < t < 6e6 for t in tensions.values())

@@ -17,6 +17,7 @@ from typing import TYPE_CHECKING, Any, Sequence
 import numpy as np
 
 from ._version import __version__
+from .arguments import OneLineParser
 from .analysis.extremes import ExtremeRows
 from .files import parse_scalar
 from .writers import (RecordsWriter, json_safe, output_file, output_folder, provenance,
@@ -37,8 +38,10 @@ def _number(kind: type, *, low: float, high: float = math.inf, low_open: bool = 
             value = kind(text)
         except ValueError:
             raise argparse.ArgumentTypeError(f"{text!r} is not a {kind.__name__}") from None
+        if not math.isfinite(value):
+            raise argparse.ArgumentTypeError(f"{text} is not a finite number")
         below = value <= low if low_open else value < low
-        if not math.isfinite(value) or below or value > high:
+        if below or value > high:
             left = "(" if low_open else "["
             right = ")" if math.isinf(high) else "]"
             raise argparse.ArgumentTypeError(f"{text} is outside {left}{low:g}, {high:g}{right}")
@@ -834,8 +837,8 @@ def cmd_hydro(args: argparse.Namespace) -> int:
 
 
 def build_parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(prog="python -m tlp_tether_sim", description=__doc__,
-                                     formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser = OneLineParser(prog="python -m tlp_tether_sim", description=__doc__,
+                           formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--version", action="version", version=__version__)
     sub = parser.add_subparsers(dest="command", required=True)
 

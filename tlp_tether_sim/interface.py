@@ -158,8 +158,9 @@ _AGGREGATE = (
 LAYOUT_TOPICS: tuple[Topic, ...] = tuple(
     Topic(f"{TENDON_NAMESPACE}/{t.name}", t.type, t.direction, t.meaning, t.fields, t.recorded)
     for name in TENDON_TOPICS for t in (TOPIC_BY_NAME[name],)) + (
-    Topic(TENDONS_SUMMARY, "diagnostic_msgs/msg/DiagnosticStatus", "pub",
-          "the aggregate now: level by the worst tendon, values time_s, most_loaded, "
+    Topic(TENDONS_SUMMARY, "diagnostic_msgs/msg/DiagnosticArray", "pub",
+          "the aggregate at its step (one status): level by the worst tendon, values time_s, "
+          "most_loaded, "
           "max_utilisation, min_tension_n, least_tensioned"),
     *_AGGREGATE,
     companion(TENDONS_VALUES, _AGGREGATE, "the aggregate scalars' stamped companion"),

@@ -58,6 +58,7 @@ from pathlib import Path
 
 import numpy as np
 from scipy import special
+from scipy.optimize import linear_sum_assignment
 
 from .parameters import ParameterError, TetherParameters
 from ..files import count_limit, read_mapping
@@ -177,7 +178,8 @@ def _line_matrix(x: float, y: float, moments: tuple[float, float, float],
 def coupled_modes(mass: np.ndarray, stiffness: np.ndarray, tol: float = 1e-12
                   ) -> tuple[np.ndarray, np.ndarray]:
     """Undamped modes of ``mass`` (n, n) and ``stiffness`` (n, n): natural periods [s] (n,) and
-    mode shapes (n, n), column j the mode dominated by degree of freedom j.
+    mode shapes (n, n), column j the mode dominated by degree of freedom j (by kinetic energy,
+    one mode to each).
 
     The degrees of freedom that neither matrix couples (entries below ``tol`` of the diagonals'
     geometric mean) are solved apart: a symmetric hull's surge-pitch and sway-roll pairs have
@@ -205,10 +207,12 @@ def coupled_modes(mass: np.ndarray, stiffness: np.ndarray, tol: float = 1e-12
         block = np.ix_(idx, idx)
         w2, vec = np.linalg.eig(np.linalg.solve(mass[block], stiffness[block]))
         w2, vec = w2.real, vec.real
-        share = np.abs(vec) / np.abs(vec).max(axis=0)
-        order = [int(np.argmax(share[j, :])) for j in range(len(idx))]
-        if len(set(order)) < len(idx):  # strongly coupled: fall back to longest first
-            order = list(np.argsort(w2))
+        # each mode's kinetic-energy share per degree of freedom, phi_i^2 M_ii / sum: free of
+        # the units that mix metres and radians; one mode per degree of freedom, the assignment
+        # of largest total share (a mode's largest component alone can name two modes alike)
+        energy = vec**2 * np.diag(mass[block])[:, None]
+        energy /= energy.sum(axis=0)
+        _, order = linear_sum_assignment(energy, maximize=True)
         with np.errstate(divide="ignore", invalid="ignore"):
             t = np.where(w2[order] > 0.0, 2.0 * math.pi / np.sqrt(np.abs(w2[order])), math.inf)
         periods[idx] = t

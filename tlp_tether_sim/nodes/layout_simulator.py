@@ -13,8 +13,9 @@ Publishes, relative names (:mod:`tlp_tether_sim.interface`): for every tendon, u
 ``top_force`` (at ``publish_rate``), ``fatigue/damage_rate`` (the live Miner damage rate at
 its most damaged section over ``fatigue_window``, every 10 s of sim time), their stamped
 companion ``values`` (sensor_msgs/JointState, as the simulator's) and ``tether_shape`` (at
-``shape_rate``); the aggregate ``tendons/summary`` (diagnostic_msgs/DiagnosticStatus: the most
-loaded tendon, its utilisation, the least top tension and which) with
+``shape_rate``); the aggregate ``tendons/summary`` (diagnostic_msgs/DiagnosticArray of one
+status, stamped at its step: the most loaded tendon, its utilisation, the least top tension and
+which) with
 ``tendons/max_utilisation`` and ``tendons/min_tension`` (std_msgs/Float64, for plots) and
 their stamped companion ``tendons/values``; ``platform_pose`` (geometry_msgs/PoseStamped) when
 coupled (the full pose: surge, sway, heave and the roll-pitch-yaw quaternion);
@@ -177,7 +178,8 @@ class LayoutSimulator(PacedNode):
                 lambda msg, n=name: self._on_command(n, msg), QoSProfile(depth=10))
             self.create_service(Trigger, ifc.tendon_topic(name, ifc.FAIL),
                                 lambda req, resp, n=name: self._on_fail(n, req, resp))
-        self.pub_summary = self.publisher(DiagnosticStatus, ifc.TENDONS_SUMMARY)
+        # a DiagnosticArray for its header: the summary's step, so a lock-step recorder takes it
+        self.pub_summary = self.publisher(DiagnosticArray, ifc.TENDONS_SUMMARY)
         self.aggregate = StampedValues(self.publisher(JointState, ifc.TENDONS_VALUES), {
             t: self.publisher(Float64, t)
             for t in (ifc.TENDONS_MAX_UTILISATION, ifc.TENDONS_MIN_TENSION)})
@@ -359,7 +361,10 @@ class LayoutSimulator(PacedNode):
                          KeyValue(key="max_utilisation", value=f"{utilisation:.6g}"),
                          KeyValue(key="min_tension_n", value=f"{tension:.6g}"),
                          KeyValue(key="least_tensioned", value=least)]
-        self.pub_summary.publish(status)
+        summary_msg = DiagnosticArray(status=[status])
+        summary_msg.header.stamp = stamp
+        summary_msg.header.frame_id = self._frame
+        self.pub_summary.publish(summary_msg)
         self.aggregate.publish(stamp, {ifc.TENDONS_MAX_UTILISATION: utilisation,
                                        ifc.TENDONS_MIN_TENSION: tension})
         if self.pub_pose is not None and block.platform is not None:

@@ -7,7 +7,6 @@ installations without ROS 2 launch: the three nodes share one executor, and ROS 
 
 from __future__ import annotations
 
-import argparse
 import signal
 import sys
 import time
@@ -16,13 +15,14 @@ import rclpy
 from rclpy.exceptions import ParameterException
 from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
 
+from ..arguments import OneLineParser
 from ..model import ParameterError
 
 
 def main(argv: list[str] | None = None) -> int:
     argv = sys.argv[1:] if argv is None else argv
     ros_args = rclpy.utilities.remove_ros_args(["live"] + list(argv))[1:]
-    parser = argparse.ArgumentParser(prog="python -m tlp_tether_sim live", description=__doc__)
+    parser = OneLineParser(prog="python -m tlp_tether_sim live", description=__doc__)
     parser.add_argument("--duration", type=float, default=0.0,
                         help="stop after this many wall seconds (0 = until Ctrl-C)")
     opts = parser.parse_args(ros_args)
