@@ -235,6 +235,8 @@ def test_the_studies_ledger_and_reference_modules_import_without_a_cycle():
 def test_no_row_reads_a_column_known_to_be_stale(rows, tmp_path):
     """The metrics of ``reference.KNOWN_STALE`` moved after the committed runs were made: the
     ledger must not rest on them. Doubled in every run, they leave every row as it was."""
+    if not KNOWN_STALE:
+        pytest.skip("no committed run is known to be stale (reference.KNOWN_STALE is empty)")
     def ledger_with_doubled(columns, name):
         results = load_results(DOCS)
         for study, metric in columns:

@@ -42,12 +42,7 @@ RERUN_RTOL = 1e-6
 #: ``test/test_ledger_rebuild.py`` checks that each entry still differs: re-run the study
 #: (``study NAME --seeds 3 --out docs/studies``, then ``scripts/check_ledger.py --write``) and
 #: remove its entry. No row of the ledger reads these metrics.
-KNOWN_STALE = {
-    ("lab_tension", "max_utilisation"): "the code check's utilisation (the larger of von Mises "
-    "and collapse) came after the runs: +1.2e-5 relative at 100B from the paper's start",
-    ("lab_base_spring", "max_utilisation"): "the code check's utilisation came after the "
-    "runs: +4.5e-5 relative at K = inf from the static start",
-}
+KNOWN_STALE: dict[tuple[str, str], str] = {}
 
 
 def load_results(folder: str | Path) -> dict[str, StudyResults]:
