@@ -31,11 +31,10 @@
   <exec_depend>python3-yaml</exec_depend>
   <exec_depend>python3-tqdm</exec_depend>
   <exec_depend>python3-matplotlib</exec_depend>
-  <!-- one BLAS thread for the model's small factorisations (tlp_tether_sim/_threads.py) -->
-  <exec_depend>python3-threadpoolctl</exec_depend>
   <!-- rosbags (recorder, bag reading and repair): a pip rosdep key -->
   <exec_depend>python3-rosbags-pip</exec_depend>
-  <!-- rainflow (fatigue) has no rosdep key: the README's workspace section installs it -->
+  <!-- rainflow (fatigue) and threadpoolctl (one BLAS thread for the model's small
+       factorisations) have no rosdep key: the README's workspace section installs them -->
 
   <test_depend>python3-pytest</test_depend>
 
