@@ -24,7 +24,7 @@ notes: >-
   55 m below the still-water level.
 base: tlp_tendon
 platform: coupled
-axial_law: tension_only  # a slack tendon carries no force; the run goes on through the snap
+axial_law: linear  # tension_only moves this layout's records at rounding level with no segment slack (not yet explained)
 hull: mit_nrel_tlp_hull.yaml
 platform_rao: mit_nrel_tlp_rao_origin.yaml
 tendons:

@@ -147,8 +147,11 @@ def test_pitch_heaves_fore_and_aft_tendons_in_opposite_directions(tmp_path):
     # +x theta, so their tension changes are equal and opposite (EA/L times it, quasi-static);
     # both connectors surge alike (z theta), whose second-order set-down is the same for both
     amplitude, omega, x = 0.002, 2 * math.pi / 60.0, 27.0
+    # (the linear axial law: the swing, EA/L x theta = 4 MN, takes the stern's tension down to
+    # the tension-only law's transition, P_E = 330 kN for tlp_tendon)
     base = dict(significant_wave_height=0.0, motion_source="harmonic", current_speed=0.0,
-                pitch_amplitude=amplitude, pitch_frequency=omega, ramp_time=0.0)
+                pitch_amplitude=amplitude, pitch_frequency=omega, ramp_time=0.0,
+                axial_law="linear")
     layout = Layout.load(fore_and_aft(tmp_path), {**base, "nodes": 20})
     layout = Layout(layout.name, "", layout.base, tuple(
         type(t)(t.name, t.x, t.y, layout.base) for t in layout.tendons))  # both at 20 nodes

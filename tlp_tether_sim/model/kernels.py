@@ -418,12 +418,19 @@ def residual(tether: Tether, kin: np.ndarray, q: np.ndarray, qd: np.ndarray, qdd
     (:func:`~.beam.slack_signature`; 0 when none is slack or the law is linear)."""
     n, h, dims = tether.n, tether.h, tether_dims(tether)
     out[:] = 0.0
-    if dims == 3:
+    # the linear law calls the beam's terms without the slack strain: their specialisation
+    # for it omitted is the linear code alone, compiled as before the law existed (bit for bit)
+    slack = 0.0
+    if dims == 3 and tether.slack_strain > 0.0:
         slack = add_section_forces_3d(q, qd, n, h, tether.ea, tether.ei, tether.k0,
                                       tether.damping, out, tether.slack_strain)
-    else:
+    elif dims == 3:
+        add_section_forces_3d(q, qd, n, h, tether.ea, tether.ei, tether.k0, tether.damping, out)
+    elif tether.slack_strain > 0.0:
         slack = add_section_forces(q, qd, n, h, tether.ea, tether.ei, tether.k0, tether.damping,
                                    out, tether.slack_strain)
+    else:
+        add_section_forces(q, qd, n, h, tether.ea, tether.ei, tether.k0, tether.damping, out)
     for k in range(dims * n):
         out[k] += tether.mass[k] * qdd[k] - tether.load[k]
     if dims == 3:
@@ -532,12 +539,16 @@ def iteration_matrix(tether: Tether, kin: np.ndarray, q: np.ndarray, tension: fl
     bw = (band.shape[1] - 1) // 2
     band[:, :] = 0.0
     stiffness = c_k + c_c * tether.damping  # Kelvin-Voigt: d/dqd of the damping is beta K
-    if stiffness != 0.0 and dims == 3:
+    if stiffness != 0.0 and dims == 3 and tether.slack_strain > 0.0:
         add_tangent_3d(q, n, h, tether.ea, tether.ei, tether.k0, stiffness, band,
                        tether.slack_strain)
-    elif stiffness != 0.0:
+    elif stiffness != 0.0 and dims == 3:  # (the linear law's specialisation, as residual's)
+        add_tangent_3d(q, n, h, tether.ea, tether.ei, tether.k0, stiffness, band)
+    elif stiffness != 0.0 and tether.slack_strain > 0.0:
         add_tangent(q, n, h, tether.ea, tether.ei, tether.k0, stiffness, band,
                     tether.slack_strain)
+    elif stiffness != 0.0:
+        add_tangent(q, n, h, tether.ea, tether.ei, tether.k0, stiffness, band)
     if dims == 3:
         k_top = tether.k_top if tether.motion else 0.0
         add_transverse_tangent_3d(n, h, tether.rotary, k_top, tension,
