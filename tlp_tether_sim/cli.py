@@ -843,7 +843,8 @@ def build_parser() -> argparse.ArgumentParser:
                    "(options: --duration S, then --ros-args ...)")
 
     p = sub.add_parser("warm", help="compile every entry point's numba kernels into the cache "
-                       "now (colcon build and scripts/setup.sh do it; about a minute of CPU)")
+                       "and the package's bytecode now (colcon build and scripts/setup.sh do "
+                       "it; about a minute of CPU)")
     p.set_defaults(func=cmd_warm)
 
     p = sub.add_parser("modes", help="static stretch and natural frequencies")
