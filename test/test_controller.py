@@ -7,6 +7,7 @@ import pytest
 from geometry_msgs.msg import Vector3Stamped
 from rclpy.parameter import Parameter
 from std_msgs.msg import Float64
+from std_srvs.srv import SetBool
 
 from tlp_tether_sim.control import (ConstantTension, FeedbackTension, HarmonicTension,
                                     run_law)
@@ -117,40 +118,73 @@ def test_feedback_mode_reacts_to_tip_displacement():
         assert c.get_parameter("mode").value == "feedback"
 
 
+#: How far [steps] the simulator may run ahead of the messages this process has taken before
+#: the test holds it: the controller's tip queue (depth 10) and the probe's lose nothing.
+LEAD = 8
+
+
+def _spin_keeping_up(ex, sim, taken, until, stall: float) -> bool:
+    """Spin until ``until()``, holding ``sim`` (its pause) while it is more than :data:`LEAD`
+    steps ahead of ``taken()``, the stamp of the last tip taken [s]; False when neither the
+    simulation nor the messages taken advanced for ``stall`` (times the scale) wall seconds.
+
+    Back-pressure, not a deep queue: the simulator paces itself in its own thread, and on a
+    loaded machine this process's executor (the controller, its /clock and the probe, three
+    callbacks a step) falls behind it without bound. Fast DDS keeps at most 5000 unread
+    samples of a topic whatever the depth asked (its default resource limit): past that the
+    reader stops receiving for good and the drain below waited for messages that never came.
+    """
+    lead = LEAD * sim.params.time_step
+
+    def hold(on: bool) -> None:
+        if sim.paused != on:
+            sim._on_pause(SetBool.Request(data=on), SetBool.Response())
+
+    try:
+        while not until():
+            before = (sim.stepper.time, taken())
+            if not spin_until(ex, lambda: until() or taken() > before[1] or (
+                    not sim.paused and sim.stepper.time > before[0]), stall):
+                return False
+            hold(sim.stepper.time - taken() > lead)
+        return True
+    finally:
+        hold(False)
+
+
 def test_closed_loop_over_ros_on_sim_time():
     """Feedback beats constant tension over ROS too: simulator on /clock, controller on sim
     time."""
     duration = 240.0
-    # The simulator steps in its own thread and keeps its real-time factor whatever its
-    # consumers do; in this one process the executor serves the controller, its /clock and the
-    # probe (three callbacks per step), so the factor is one they keep up with: at 40 the
-    # backlog outgrew the queues and the last minute was lost
-    RTF = 10.0  # noqa: N806
+    RTF = 10.0  # noqa: N806  (the rate it keeps when this process keeps up; held when not)
     results = {}
     for mode in ("constant", "feedback"):
         with ros_context() as (ctx, ex):
             sim = Simulator(context=ctx, parameter_overrides=[
                 Parameter("real_time_factor", value=RTF), Parameter("publish_clock", value=True),
-                Parameter("tension", value=T0), Parameter("wave_seed", value=3),
-                # a deep publisher queue (QoS override parameter): the probe misses no peak
-                Parameter("qos_overrides./tip_displacement.publisher.depth", value=100000)])
+                Parameter("tension", value=T0), Parameter("wave_seed", value=3)])
             ctl = _controller(ctx, mode=mode, tension=T0, use_sim_time=True)
             for n in (sim, ctl):
                 ex.add_node(n)
-            peak, last = [0.0], [0.0]
+            peak, last, stamps = [0.0], [0.0], []
 
             def on_tip(m):
                 peak[0] = max(peak[0], abs(m.vector.x))
                 last[0] = from_msg(m.header.stamp)
+                stamps.append(last[0])
 
             probe = Probe(ctx, {})
-            probe.create_subscription(Vector3Stamped, "tip_displacement", on_tip, 100000)
+            probe.create_subscription(Vector3Stamped, "tip_displacement", on_tip, 1000)
             ex.add_node(probe)
-            assert spin_until(ex, lambda: sim.stepper.time >= duration, duration / RTF * 4 + 30)
+            assert _spin_keeping_up(ex, sim, lambda: last[0],
+                                    lambda: sim.stepper.time >= duration, 30), sim.stepper.time
             with sim._lock:  # then drain: every message up to the last step is judged
                 sim.paused = True
             assert spin_while_progress(ex, lambda: last[0] >= sim.stepper.time - 1e-6,
                                        lambda: last[0], 30), (mode, last[0])
+            # every step's tip once, in order: none lost to a full queue
+            dt = sim.params.time_step
+            assert np.allclose(np.diff(stamps), dt, rtol=1e-6), mode
             results[mode] = (peak[0], sim.stepper.tension)
     offline_const, _ = _max_tip(ConstantTension(T0),
                                 load_preset("tether", tension=T0, wave_seed=3),
