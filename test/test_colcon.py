@@ -10,7 +10,7 @@ from pathlib import Path
 import pytest
 from geometry_msgs.msg import Vector3Stamped
 
-from ros_helpers import Probe, ros_context, spin_until
+from ros_helpers import TIMEOUT_SCALE, Probe, ros_context, spin_until
 
 ROOT = Path(__file__).resolve().parents[1]
 BIN = Path(sys.executable).parent
@@ -34,18 +34,48 @@ def _copy_sources(dest: Path) -> None:
         shutil.copy2(ROOT / f, target)
 
 
-@pytest.fixture(scope="module")
-def workspace(tmp_path_factory):
-    ws = tmp_path_factory.mktemp("ws")
+#: Where colcon installs the package in a workspace (``python3.X`` of this interpreter).
+INSTALLED = (Path("install") / "tlp_tether_sim" / "lib"
+             / f"python{sys.version_info.major}.{sys.version_info.minor}" / "site-packages"
+             / "tlp_tether_sim")
+
+
+def _seed_kernels(ws: Path) -> None:
+    """Put this tree's numba cache (index and data files, and the sources' stamp) where the
+    install will be, before the build: the installed sources are byte-identical copies with
+    their times kept, which is all numba's index checks, so the install's warm-up loads every
+    kernel instead of compiling it (about 120 CPU s). A cache here that is cold or stale only
+    costs that time: the warm-up then compiles."""
+    package = ROOT / "tlp_tether_sim"
+    for folder in package.rglob("__pycache__"):
+        for f in [*folder.glob("*.nbi"), *folder.glob("*.nbc"), *folder.glob("*.sha1")]:
+            target = ws / INSTALLED / f.relative_to(package)
+            target.parent.mkdir(parents=True, exist_ok=True)
+            shutil.copy2(f, target)
+
+
+def _build(ws: Path, *, seeded: bool) -> Path:
     _copy_sources(ws / "src" / "tlp_tether_sim")
+    if seeded:
+        _seed_kernels(ws)
     env = dict(os.environ, PATH=f"{BIN}{os.pathsep}{os.environ['PATH']}")
     listed = subprocess.run([COLCON, "list"], cwd=ws, capture_output=True, text=True, env=env,
                             timeout=120)
     assert "(ros.ament_python)" in listed.stdout, listed.stdout + listed.stderr
-    build = subprocess.run([COLCON, "build"], cwd=ws, capture_output=True, text=True, env=env,
-                           timeout=600)
+    # the packages' own output too (colcon keeps it only on failure otherwise)
+    build = subprocess.run([COLCON, "build", "--event-handlers", "console_direct+"], cwd=ws,
+                           capture_output=True, text=True, env=env,
+                           timeout=600 * TIMEOUT_SCALE)  # only a hung build waits it out
     assert build.returncode == 0, build.stdout + build.stderr
+    (ws / "build_output.txt").write_text(build.stdout)
     return ws
+
+
+@pytest.fixture(scope="module")
+def workspace(tmp_path_factory):
+    """``colcon build`` as a user runs it, its warm-up on the install included, with the
+    kernels this tree has compiled seeded into the install (:func:`_seed_kernels`)."""
+    return _build(tmp_path_factory.mktemp("ws"), seeded=True)
 
 
 def _installed_env(ws: Path) -> dict:
@@ -121,14 +151,28 @@ print(was_cold, sorted({m for m in compiled if m.startswith("tlp_tether_sim")}))
 """
 
 
-def test_colcon_build_compiles_the_kernels_into_the_install(workspace):
-    # setup.py's install step ran warm() on the installed copy: a new process loads every
-    # kernel of every entry point from the install's cache and compiles none of the package's
-    env = _installed_env(workspace)
+def _compiled_by_a_new_process(ws: Path) -> str:
+    env = _installed_env(ws)
     env.pop("NUMBA_CACHE_DIR", None)
-    out = subprocess.run([sys.executable, "-c", COMPILES], env=env, cwd=workspace,
+    out = subprocess.run([sys.executable, "-c", COMPILES], env=env, cwd=ws,
                          capture_output=True, text=True, timeout=600)
     assert out.returncode == 0, out.stderr
-    assert out.stdout.split("\n")[-2] == "False []", out.stdout
-    record = (workspace / "build" / "tlp_tether_sim" / "install.log").read_text()
+    return out.stdout.split("\n")[-2]
+
+
+def test_colcon_build_warms_the_install_and_a_new_process_compiles_nothing(workspace):
+    # setup.py's install step ran warm() on the installed copy (it says so in colcon's log);
+    # a new process then loads every kernel of every entry point and compiles none
+    log = (workspace / "build_output.txt").read_text()
+    assert "numba kernels compiled or loaded in" in log, log[-2000:]
+    assert _compiled_by_a_new_process(workspace) == "False []"
+
+
+@pytest.mark.slow
+def test_colcon_build_compiles_the_kernels_into_the_install(tmp_path):
+    # the full version (about 120 CPU s): from no cache at all, the install's warm-up compiles
+    # every kernel into the install and colcon's record lists the cache files
+    ws = _build(tmp_path, seeded=False)
+    assert _compiled_by_a_new_process(ws) == "False []"
+    record = (ws / "build" / "tlp_tether_sim" / "install.log").read_text()
     assert ".nbi" in record  # colcon knows the cache files it installed

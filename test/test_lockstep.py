@@ -1,9 +1,10 @@
 """Lock-step co-simulation: the same seed gives the same bag, byte for byte, under any load.
 
 Simulator, controller and recorder run as three processes (real DDS between them, real
-scheduling); the second run shares the two cores with four busy-looping processes.
+scheduling); the second run shares the cores with a busy-looping process on each.
 """
 
+import os
 import signal
 import subprocess
 import sys
@@ -68,7 +69,10 @@ def lockstep_run(folder: Path, namespace: str) -> Path:
 
 def test_same_seed_same_bag_byte_for_byte_whatever_the_load(tmp_path):
     quiet = lockstep_run(tmp_path / "quiet", "/lockstep")
-    hogs = [subprocess.Popen([sys.executable, "-c", "while True: pass"]) for _ in range(4)]
+    # one busy loop a core keeps every core busy: the nodes wait for their turn on each (more
+    # hogs only burn more of the suite's CPU time)
+    hogs = [subprocess.Popen([sys.executable, "-c", "while True: pass"])
+            for _ in range(os.cpu_count() or 2)]
     try:
         loaded = lockstep_run(tmp_path / "loaded", "/lockstep")
     finally:
