@@ -9,9 +9,9 @@ package's ``__init__``) must not.
 
 Bytecode: Python writes a module's ``.pyc`` at its first import, unless the environment says
 not to (``PYTHONDONTWRITEBYTECODE``, set on some CI hosts and containers): then every process
-compiles the package's ~18k lines again, measured 0.55 CPU s of the layout command's 3.1
-(``bench/bench_layout_startup.py``). :func:`compile_bytecode` writes them regardless, as ``pip``
-does for what it installs.
+compiles the package's sources again: 0.13 CPU s for the 44 modules the ``layout`` command
+imports, 0.29 s for all 88 (``compile()`` of each, on the shared 2-core machine).
+:func:`compile_bytecode` writes them regardless, as ``pip`` does for what it installs.
 """
 
 from __future__ import annotations
