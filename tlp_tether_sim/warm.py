@@ -38,9 +38,10 @@ def compile_bytecode(package: Path = PACKAGE) -> bool:
 def warm(nodes: int = 4) -> float:
     """Compile (or load from the cache) every kernel the entry points use, on tiny models:
     a force-driven and a platform-driven tendon (advance, step, relax, the RAO sums), a
-    prescribed and a coupled tendon set (the shipped layout), streaming fatigue and the CSV
-    writer; first the package's bytecode (:func:`compile_bytecode`). Returns the CPU seconds
-    it took."""
+    prescribed and a coupled tendon set (the shipped layout), each planar and in 3-D (an
+    oblique or spread sea takes the 3-D tendon: 32 CPU s of compiling at its first start
+    otherwise), streaming fatigue and the CSV writer; first the package's bytecode
+    (:func:`compile_bytecode`). Returns the CPU seconds it took."""
     start = time.process_time()
     compile_bytecode()
     from .analysis.design import fatigue_counter
@@ -50,20 +51,22 @@ def warm(nodes: int = 4) -> float:
     from .model.tendon_set import TendonSet
     from .writers import format_rows
 
-    force = Stepper(load_preset("tether", nodes=nodes))
-    force.advance(force.tension, steps=2)
-    force.step(force.tension)
-    moving = Stepper(load_preset("tlp_tendon", nodes=nodes))
-    moving.relax()
-    moving.advance(steps=2)
-    moving.step()
+    for model in ("planar", "spatial"):  # the 3-D tendon (an oblique or spread sea) too
+        force = Stepper(load_preset("tether", nodes=nodes, tendon_model=model))
+        force.advance(force.tension, steps=2)
+        force.step(force.tension)
+        moving = Stepper(load_preset("tlp_tendon", nodes=nodes, tendon_model=model))
+        moving.relax()
+        moving.advance(steps=2)
+        moving.step()
     damage = DamageRate(fatigue_counter(moving.params))
     damage.counter.feed(np.zeros((4, nodes + 1)))
     damage.sample(0.1, 1.0)
     format_rows(np.zeros((2, 3)))
     for platform in ("prescribed", "coupled"):
-        layout = Layout.load("mit_nrel_tlp_benchmark_layout.yaml", {"nodes": nodes},
-                             platform=platform)
-        TendonSet(layout).advance(2, stresses=True)
+        for model in ("planar", "spatial"):
+            layout = Layout.load("mit_nrel_tlp_benchmark_layout.yaml",
+                                 {"nodes": nodes, "tendon_model": model}, platform=platform)
+            TendonSet(layout).advance(2, stresses=True)
     return time.process_time() - start
 
