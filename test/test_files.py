@@ -24,6 +24,9 @@ from tlp_tether_sim.model.presets import config_dir
 
 #: Random inputs per reader (the brief of issue 27: at least 1000).
 FUZZ_CASES = 1000
+#: The default suite's share of them: the first ones of the same seeded sequence (the full
+#: thousand are the ``slow`` twin) [-].
+FUZZ_CASES_QUICK = 250
 #: Most memory one reader may take for one input (tracemalloc peak) [bytes].
 FUZZ_PEAK_BYTES = 64 * 2**20
 #: Every this many-th input runs under tracemalloc (it slows the readers about threefold; every
@@ -319,15 +322,27 @@ VALID_EXTRA = {
 
 @pytest.mark.parametrize("name", list(READERS))
 def test_fuzz_every_reader_returns_or_refuses_in_one_line_within_its_memory(tmp_path, name):
+    _fuzz(tmp_path, name, FUZZ_CASES_QUICK)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name", list(READERS))
+def test_fuzz_every_reader_with_the_full_thousand_inputs(tmp_path, name):
+    _fuzz(tmp_path, name, FUZZ_CASES)
+
+
+def _fuzz(tmp_path: Path, name: str, cases: int) -> None:
+    """The first ``cases`` inputs of ``name``'s seeded sequence, each returned or refused in one
+    line, each under ``tracemalloc`` within :data:`FUZZ_PEAK_BYTES`."""
     reader, files = READERS[name]
     rng = random.Random(f"issue 27 {name}")  # seeded: the same inputs every run
     valid = _shipped(*files) + VALID_EXTRA.get(name, [])
     if name == "csv":
-        inputs = _csv_inputs(rng, FUZZ_CASES)
+        inputs = _csv_inputs(rng, cases)
     elif name in ("bag", "bag_repair"):
-        inputs = _bag_inputs(rng, _valid_bag(tmp_path / "valid"), FUZZ_CASES)
+        inputs = _bag_inputs(rng, _valid_bag(tmp_path / "valid"), cases)
     else:
-        inputs = _inputs(rng, valid, FUZZ_CASES)
+        inputs = _inputs(rng, valid, cases)
     with pytest.raises(ParameterError):  # the first call imports what the reader needs
         reader(tmp_path / "missing")
     outcomes = {"ok": 0, "refused": 0}
@@ -361,9 +376,9 @@ def test_fuzz_every_reader_returns_or_refuses_in_one_line_within_its_memory(tmp_
                 worst = max(worst, tracemalloc.get_traced_memory()[1])
                 tracemalloc.stop()
     elapsed = time.perf_counter() - start
-    print(f"{name}: {FUZZ_CASES} inputs in {elapsed:.1f} s, {outcomes}, peak {worst / 2**20:.1f} "
+    print(f"{name}: {cases} inputs in {elapsed:.1f} s, {outcomes}, peak {worst / 2**20:.1f} "
           "MiB")
-    assert sum(outcomes.values()) == FUZZ_CASES
+    assert sum(outcomes.values()) == cases
     assert outcomes["refused"] > 0 and outcomes["ok"] > 0  # both sides of every check reached
     assert worst < FUZZ_PEAK_BYTES, worst
 
