@@ -58,8 +58,19 @@ def _tmpfs(path: Path, options: str):
 
 
 def test_sigkill_loses_at_most_the_last_second_and_bag_repair_restores_it(tmp_path):
+    _sigkill_trials(tmp_path, 2)  # the command line's repair, then the function's
+
+
+@pytest.mark.slow
+def test_sigkill_five_times_at_random_moments(tmp_path):
+    _sigkill_trials(tmp_path, 5)
+
+
+def _sigkill_trials(tmp_path, trials: int) -> None:
+    """Kill the recorder ``trials`` times, each a seeded random 1.5-4 s after its first chunk
+    reached the disk; the repaired bag holds every message sent up to the loss bound, in
+    order, without a gap."""
     rng = random.Random(7)
-    trials = 5
     with ros_context() as (ctx, ex):
         node = __import__("rclpy.node", fromlist=["Node"]).Node("killer", context=ctx)
         ex.add_node(node)
