@@ -250,14 +250,13 @@ def test_one_tension_law_table_for_the_controller_the_cli_and_the_params_files()
 
 def test_cli_feedback_law_takes_every_parameter(tmp_path):
     import json
-    import subprocess
-    import sys
 
-    def tensions(*extra):
+    from tlp_tether_sim.cli import main
+
+    def tensions(*extra):  # the command's own entry, in this process (test_cli starts it whole)
         out = tmp_path / "fb.csv"
-        subprocess.run([sys.executable, "-m", "tlp_tether_sim", "simulate", "--duration", "30",
-                        "--out", str(out), "--overwrite", "--mode", "feedback", *extra],
-                       check=True, capture_output=True, text=True)
+        assert main(["simulate", "--duration", "30", "--out", str(out), "--overwrite",
+                     "--mode", "feedback", *extra]) == 0
         rows = np.loadtxt(out, delimiter=",", skiprows=1)
         return rows[:, 6], json.loads(out.with_suffix(".json").read_text())
 
