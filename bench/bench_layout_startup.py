@@ -5,7 +5,8 @@
 For every source tree (default: this one; give the tree of an older revision too, e.g. a
 ``git worktree`` of main, to compare in the same run) and every run, in a fresh process:
 
-* ``stages``: CPU seconds (user + system, ``resource.getrusage``) of importing the package,
+* ``stages``: CPU seconds (user + system, ``resource.getrusage``) of importing numpy, numba,
+  the scipy parts the model uses (linalg, optimize, sparse.linalg, special), then the package,
   ``Layout.load`` of the default layout, building its ``TendonSet`` (coupled: the hull, the
   static equilibrium) and the first step;
 * ``cli``: the whole ``python -m tlp_tether_sim layout --duration 0.02`` (one step, no
@@ -37,9 +38,15 @@ def cpu():
     return r.ru_utime + r.ru_stime
 out = {}
 c = cpu()
+import numpy
+out["numpy"] = cpu() - c; c = cpu()
+import numba
+out["numba"] = cpu() - c; c = cpu()
+import scipy.linalg, scipy.optimize, scipy.sparse.linalg, scipy.special
+out["scipy"] = cpu() - c; c = cpu()
 from tlp_tether_sim.model.layout import Layout
 from tlp_tether_sim.model.tendon_set import TendonSet
-out["import"] = cpu() - c; c = cpu()
+out["package"] = cpu() - c; c = cpu()
 layout = Layout.load("paper_tendon_mit_nrel_hull_layout.yaml", platform=sys.argv[1])
 out["load"] = cpu() - c; c = cpu()
 tendons = TendonSet(layout)
