@@ -405,3 +405,58 @@ def test_motion_reference_anchor_holds_the_connector_above_the_anchor_against_th
     rec = s.advance(steps=200)  # at rest: it stays there
     assert np.allclose(rec[:, COL["top_force_x"]], s.platform_force[0], rtol=1e-3)
     assert np.max(np.abs(rec[:, COL["tip_transverse_displacement"]])) < 1e-9
+
+
+# ---- the sampled pose in 3-D ------------------------------------------------------------------
+def test_the_axis_tilt_of_a_quaternion_against_closed_forms():
+    from scipy.spatial.transform import Rotation
+
+    from tlp_tether_sim.model.motion import axis_tilt
+
+    for roll, pitch, yaw in ((0.0, 0.1, 0.0), (0.1, 0.0, 0.0), (0.07, -0.12, 0.0),
+                             (0.0, 0.08, math.pi / 2), (0.03, 0.05, -2.0)):
+        q = Rotation.from_euler("ZYX", [yaw, pitch, roll]).as_quat()  # (x, y, z, w)
+        e = Rotation.from_quat(q).apply([0.0, 0.0, 1.0])  # the connector's axis
+        got_pitch, got_roll = axis_tilt(*q)
+        assert got_pitch == pytest.approx(math.atan2(e[0], e[2]), abs=1e-15)
+        assert got_roll == pytest.approx(math.atan2(-e[1], e[2]), abs=1e-15)
+        if yaw == 0.0:  # the roll-pitch-yaw pitch exactly, the roll to second order
+            assert got_pitch == pytest.approx(pitch, abs=1e-15)
+            assert abs(got_roll - roll) <= abs(roll) * pitch**2 / 2 * 1.01 + 1e-16
+    # 90 deg of yaw turns a pitch into a roll towards +y
+    got = axis_tilt(*Rotation.from_euler("ZYX", [math.pi / 2, 0.08, 0.0]).as_quat())
+    assert got == pytest.approx((0.0, -0.08), abs=1e-15)
+
+
+def test_sampled_sway_and_roll_interpolate_and_ramp_like_surge_and_pitch():
+    from tlp_tether_sim.control.motion_guard import MotionGuard
+    from tlp_tether_sim.model.motion import MotionLimiter, SampledMotion
+
+    m = SampledMotion(keep=1000)
+    ts = np.arange(0.0, 20.0, 0.02)
+    omega = 0.6
+    for t in ts:  # the same signal in sway and roll as in surge and pitch
+        s, c = 2.0 * math.sin(omega * t), 0.01 * math.cos(omega * t)
+        assert m.add(t, s, 0.0, c, sway=s, roll=c) is None
+    assert m.add(ts[-1] + 1.0, 0.0, 0.0, 0.0, roll=math.nan) is not None
+    d = m.drive(np.linspace(5.0, 15.0, 333))
+    assert np.array_equal(d[:, kernels.DRIVE_SWAY], d[:, kernels.DRIVE_SURGE])
+    assert np.array_equal(d[:, kernels.DRIVE_SWAY_RATE], d[:, kernels.DRIVE_SURGE_RATE])
+    assert np.array_equal(d[:, kernels.DRIVE_SWAY_ACCELERATION],
+                          d[:, kernels.DRIVE_SURGE_ACCELERATION])
+    assert np.array_equal(d[:, kernels.DRIVE_ROLL], d[:, kernels.DRIVE_PITCH])
+    assert np.array_equal(d[:, kernels.DRIVE_ROLL_RATE], d[:, kernels.DRIVE_PITCH_RATE])
+
+    lim, dt = MotionLimiter(speed=5.0, pitch_rate=0.2), 0.02
+    wanted = np.zeros(kernels.DRIVE_COLUMNS)
+    wanted[kernels.DRIVE_SWAY], wanted[kernels.DRIVE_ROLL] = -1.5, 0.1
+    rows = np.array([lim.limit(wanted, dt) for _ in range(40)])
+    assert np.allclose(np.diff(rows[:14, kernels.DRIVE_SWAY]), -5.0 * dt)  # 5 m/s
+    assert rows[10, kernels.DRIVE_ROLL] == pytest.approx(11 * 0.2 * dt)    # 0.2 rad/s
+    assert rows[-1, kernels.DRIVE_SWAY] == -1.5 and rows[-1, kernels.DRIVE_ROLL] == 0.1
+
+    # the tendon's guard sees the set-down of an offset in any horizontal direction
+    g = MotionGuard(calm_motion(motion_source="topic"))
+    surge, sway = np.zeros(kernels.DRIVE_COLUMNS), np.zeros(kernels.DRIVE_COLUMNS)
+    surge[kernels.DRIVE_SURGE], sway[kernels.DRIVE_SWAY] = 3.0, 3.0
+    assert g.stretch(sway) == g.stretch(surge) == pytest.approx(9.0 / (2.0 * g.length))

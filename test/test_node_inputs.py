@@ -3,6 +3,7 @@ requests, the cold start's announcement, and /diagnostics ahead of an above-yiel
 
 import math
 
+import numpy as np
 import pytest
 from diagnostic_msgs.msg import DiagnosticStatus
 from rcl_interfaces.srv import SetParameters, SetParametersAtomically
@@ -10,6 +11,7 @@ from rclpy.parameter import Parameter
 
 from tlp_tether_sim import interface as ifc
 from tlp_tether_sim.model import ParameterError
+from tlp_tether_sim.model.kernels import DRIVE_PITCH, DRIVE_ROLL
 from tlp_tether_sim.nodes.paced import MAX_PARAMETER_VALUES
 from tlp_tether_sim.nodes.simulator import Simulator
 
@@ -185,6 +187,130 @@ def test_a_half_metre_heave_step_on_platform_motion_stays_below_the_utilisation_
         assert sim.motion_guard.limited > 0
         assert peak < sim.params.utilisation_trip
         assert 0.0 < sim.stepper.drive[4] < 0.5  # the heave it let through [m]
+
+
+# ---- platform_motion in 3-D: sway, roll and yaw ----------------------------------------------
+def quaternion(roll: float = 0.0, pitch: float = 0.0, yaw: float = 0.0):
+    """(x, y, z, w) of R = Rz(yaw) Ry(pitch) Rx(roll) (REP-103 roll-pitch-yaw)."""
+    cr, sr = math.cos(roll / 2), math.sin(roll / 2)
+    cp, sp = math.cos(pitch / 2), math.sin(pitch / 2)
+    cy, sy = math.cos(yaw / 2), math.sin(yaw / 2)
+    return (sr * cp * cy - cr * sp * sy, cr * sp * cy + sr * cp * sy,
+            cr * cp * sy - sr * sp * cy, cr * cp * cy + sr * sp * sy)
+
+
+def drive_poses(sim, seconds: float, pose_at) -> None:
+    """Step ``sim`` for ``seconds`` of sim time, one sample per step from ``pose_at(t)`` ->
+    ((x, y, z), quaternion), stamped at the step's sim time."""
+    for _ in range(int(round(seconds / sim.params.time_step))):
+        t = sim.stepper.time
+        set_clock(sim, t)
+        msg = pose(t)
+        (msg.pose.position.x, msg.pose.position.y, msg.pose.position.z), q = pose_at(t)
+        o = msg.pose.orientation
+        o.x, o.y, o.z, o.w = q
+        sim._on_motion(msg)
+        assert sim._step_once(), sim.stepper.message
+
+
+def test_motion_out_of_plane_builds_a_3d_tendon_at_start_up_and_refuses_what_cannot_take_it():
+    with ros_context() as (ctx, _):
+        assert motion_sim(ctx).stepper.dims == 2  # auto, nothing out of the plane: planar
+        assert motion_sim(ctx, motion_out_of_plane=True).stepper.dims == 3
+        with pytest.raises(ParameterError, match="'motion_out_of_plane' = True.*'planar'"):
+            motion_sim(ctx, motion_out_of_plane=True, tendon_model="planar")
+        with pytest.raises(ParameterError, match="'motion_out_of_plane' = True needs top_"):
+            make_sim(ctx, preset="tlp_tendon", top_boundary="force", motion_out_of_plane=True)
+
+
+def test_a_pose_with_sway_moves_the_tips_y_as_the_same_surge_moves_its_x():
+    # the round tendon and its isotropic joints: a sway of the connector on the tendon in 3-D
+    # does in y what the same surge does in x on the planar one (the 3-D kernels hold v and w
+    # in other places of the band: rounding apart)
+    offset = 0.5  # [m], from t = 0.2 s: ramped at motion_speed_limit (5 m/s)
+    out = {}
+    with ros_context() as (ctx, _):
+        for kind, position, flags in (("sway", (0.0, offset, 0.0), {"motion_out_of_plane": True}),
+                                      ("surge", (offset, 0.0, 0.0), {})):
+            sim = motion_sim(ctx, **flags)
+            neutral = sim.stepper.tip.transverse
+            drive_poses(sim, 4.0, lambda t: (position if t >= 0.2 else (0.0, 0.0, 0.0),
+                                             quaternion()))
+            assert sim.refused_motion_samples == 0 and sim.limiter.limited > 0
+            log = []
+            sim.pub_tip, sim.pub_top_force = Spy("tip", log), Spy("force", log)
+            sim._publish()
+            out[kind] = dict(log), neutral, sim.stepper.tension
+    (sway, neutral_3d, tension_3d), (surge, neutral, tension) = out["sway"], out["surge"]
+    assert sway["tip"].vector.y == pytest.approx(offset, abs=1e-12)
+    assert sway["tip"].vector.x == neutral_3d  # the in-plane top did not move
+    assert surge["tip"].vector.x - neutral == pytest.approx(offset, abs=1e-12)
+    assert sway["tip"].vector.z == pytest.approx(surge["tip"].vector.z, abs=1e-12)
+    lateral = surge["force"].vector.x
+    assert lateral < 0.0  # the tendon pulls the platform back towards its anchor
+    assert sway["force"].vector.y == pytest.approx(lateral, rel=1e-9)
+    assert abs(sway["force"].vector.x) <= 1e-9 * abs(lateral)
+    assert tension_3d == pytest.approx(tension, rel=1e-12)
+
+
+def test_a_yaw_and_roll_pose_is_taken_as_the_tilt_of_the_connector_and_bounded():
+    with ros_context() as (ctx, _):
+        sim = motion_sim(ctx, motion_out_of_plane=True)
+        dt, rate = sim.params.time_step, sim.limiter.pitch_rate
+        # 0.08 rad of pitch under 90 deg of yaw tilts the axis towards +y: a roll of -0.08 rad
+        q = quaternion(pitch=0.08, yaw=math.pi / 2)
+        rolls = []
+
+        def at(t):
+            rolls.append(sim.stepper.drive[DRIVE_ROLL])
+            return (0.0, 0.0, 0.0), q
+        drive_poses(sim, 1.0, at)
+        assert sim.refused_motion_samples == 0
+        d = sim.stepper.drive
+        assert d[DRIVE_ROLL] == pytest.approx(-0.08, abs=1e-12)
+        assert abs(d[DRIVE_PITCH]) < 1e-12
+        assert np.max(np.abs(np.diff(rolls))) <= rate * dt * (1 + 1e-12)  # the roll rate limit
+        assert sim._utilisation < sim.params.utilisation_trip
+        # a roll beyond the small-slope range: refused, in one line naming it and the range
+        set_clock(sim, sim.stepper.time)
+        msg = pose(sim.stepper.time, pitch_quaternion=quaternion(roll=0.6))
+        sim._on_motion(msg)
+        assert sim.refused_motion_samples == 1
+        assert "roll 0.6 rad is outside [-0.5, 0.5] rad" in sim._motion_refusal
+        assert "\n" not in sim._motion_refusal
+
+
+def test_bad_poses_are_refused_in_one_line_each_and_counted_on_diagnostics():
+    with ros_context() as (ctx, _):
+        sim = motion_sim(ctx)  # planar: sway and roll cannot be taken, yaw alone can
+        log = []
+        sim.pub_diag = Spy("diagnostics", log)
+        set_clock(sim, 1.0)
+        reasons = []
+        for position, q in (((0.0, 0.0, 0.0), (0.0, 0.0, 0.0, 2.0)),     # not a rotation
+                            ((0.0, 0.0, 0.0), (0.1, 0.0, 0.0, math.inf)),
+                            ((0.0, 0.1, 0.0), quaternion()),              # sway: out of plane
+                            ((0.0, 0.0, 0.0), quaternion(roll=0.01)),
+                            ((300.0, 0.0, 0.0), quaternion())):           # beyond 200 m
+            msg = pose(1.0)
+            msg.pose.position.x, msg.pose.position.y, msg.pose.position.z = position
+            o = msg.pose.orientation
+            o.x, o.y, o.z, o.w = q
+            sim._on_motion(msg)
+            reasons.append(sim._motion_refusal)
+        assert sim.refused_motion_samples == 5 and sim.sampled.last_time is None
+        assert "length 2, not a unit quaternion" in reasons[0] and "not finite" in reasons[1]
+        assert "sway 0.1 m" in reasons[2] and "motion_out_of_plane" in reasons[2]
+        assert "roll 0.01 rad" in reasons[3]
+        assert "surge 300 m is outside [-200, 200] m" in reasons[4]
+        assert all("\n" not in r for r in reasons)
+        sim._on_motion(pose(1.0, pitch_quaternion=quaternion(yaw=1.0)))  # no tilt: taken
+        assert sim.refused_motion_samples == 5 and sim.sampled.last_time == 1.0
+        sim._diagnostics()
+        values = {kv.key: kv.value for kv in log[-1][1].status[0].values}
+        assert values["refused_motion_samples"] == "5"
+        assert values["last_refused_motion_sample"] == reasons[-1]
+        assert values["tendon_model"] == "planar"
 
 
 # ---- no silent clipping --------------------------------------------------------------------

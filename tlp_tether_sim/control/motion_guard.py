@@ -2,11 +2,12 @@
 
 A ``platform_motion`` stream is an outside command like ``tension_command``: any node on the
 graph can send it. Its speed is limited by :class:`~..model.motion.MotionLimiter` (surge,
-heave, pitch rate); that alone let a 0.5 m heave step reach 1.12-1.39 x yield on the
+sway, heave, pitch and roll rate); that alone let a 0.5 m heave step reach 1.12-1.39 x yield on the
 ``tlp_tendon`` (EA/L = 74 MN/m: 0.5 m is 37 MN, nine times its pretension). So the
 connector's position goes through the tendon's :class:`~.guard.TensionGuard` as well: its
-quasi-static stretch e = heave + surge^2 / (2 L) is the end-tension change k e (k = EA/L, the
-rod's axial stiffness; the surge term is the set-down geometry of a taut tendon) that the guard
+quasi-static stretch e = heave + (surge^2 + sway^2) / (2 L) is the end-tension change k e
+(k = EA/L, the rod's axial stiffness; the offset term is the set-down geometry of a taut
+tendon, the same for an offset in any horizontal direction) that the guard
 lets through each step, with the stress and unloading bounds it applies to tension commands
 (the model's own step response, the peak of the last 10 s, every change within four periods of
 the first axial mode) and no slew limit of its own (the speed limits are the slew). What the
@@ -21,7 +22,7 @@ import math
 import numpy as np
 
 from ..model.kernels import (DRIVE_COLUMNS, DRIVE_HEAVE, DRIVE_HEAVE_ACCELERATION,
-                             DRIVE_HEAVE_RATE, DRIVE_SURGE)
+                             DRIVE_HEAVE_RATE, DRIVE_SURGE, DRIVE_SWAY)
 from ..model.parameters import TetherParameters
 from .guard import TensionGuard
 
@@ -46,9 +47,14 @@ class MotionGuard:
         self.limited = 0
         self.reset()
 
+    def set_down(self, row: np.ndarray) -> float:
+        """Stretch of the tendon by the connector's horizontal offset in ``row`` [m] (second
+        order: (surge^2 + sway^2) / (2 L))."""
+        return float((row[DRIVE_SURGE] ** 2 + row[DRIVE_SWAY] ** 2) / (2.0 * self.length))
+
     def stretch(self, row: np.ndarray) -> float:
         """Quasi-static stretch of the tendon by the connector's offset in ``row`` [m]."""
-        return float(row[DRIVE_HEAVE] + row[DRIVE_SURGE] ** 2 / (2.0 * self.length))
+        return float(row[DRIVE_HEAVE]) + self.set_down(row)
 
     def reset(self, row: np.ndarray | None = None) -> None:
         """Start from the connector's drive row ``row`` (neutral at rest by default)."""
@@ -64,7 +70,7 @@ class MotionGuard:
         wanted = self.reference + k * self.stretch(out)
         applied = self.guard.next(wanted, utilisation, min_axial_force)
         if self.guard.limited:
-            heave = (applied - self.reference) / k - out[DRIVE_SURGE] ** 2 / (2.0 * self.length)
+            heave = (applied - self.reference) / k - self.set_down(out)
             rate = (heave - self._last[DRIVE_HEAVE]) / dt
             out[DRIVE_HEAVE_ACCELERATION] = (rate - self._last[DRIVE_HEAVE_RATE]) / dt
             out[DRIVE_HEAVE], out[DRIVE_HEAVE_RATE] = heave, rate

@@ -13,7 +13,8 @@ rows of the kernels' drive array (``DRIVE_*`` columns of :mod:`.kernels`).
   eps(omega)) with the complex RAO H = |H| e^{i eps} interpolated linearly in omega (real and
   imaginary parts) and 0 outside the table.
 * :class:`SampledMotion` -- timed samples (the simulator node's ``topic`` source, fed by
-  ``platform_motion``), interpolated to the integrator's steps.
+  ``platform_motion``: surge, sway, heave and the tilt of the connector's axis in pitch and
+  roll, see :func:`connector_pose`), interpolated to the integrator's steps.
 """
 
 from __future__ import annotations
@@ -28,10 +29,11 @@ import yaml
 from .._jit import njit
 
 from .kernels import (DRIVE_COLUMNS, DRIVE_HEAVE, DRIVE_HEAVE_ACCELERATION, DRIVE_HEAVE_RATE,
-                      DRIVE_PITCH, DRIVE_PITCH_RATE, DRIVE_SURGE, DRIVE_SURGE_ACCELERATION,
-                      DRIVE_SURGE_RATE, FAST, ramp_rates)
+                      DRIVE_PITCH, DRIVE_PITCH_RATE, DRIVE_ROLL, DRIVE_ROLL_RATE, DRIVE_SURGE,
+                      DRIVE_SURGE_ACCELERATION, DRIVE_SURGE_RATE, DRIVE_SWAY,
+                      DRIVE_SWAY_ACCELERATION, DRIVE_SWAY_RATE, FAST, ramp_rates)
 from .boundary import MotionSource
-from .parameters import ParameterError, TetherParameters
+from .parameters import SPEC_BY_NAME, ParameterError, TetherParameters
 from ..files import read_mapping
 from ..files import table as numeric_table
 from .presets import resolve_config_file
@@ -39,10 +41,25 @@ from .statics import static_axial_force
 
 #: The platform's degrees of freedom at the connector, in the order of the RAO file.
 DEGREES_OF_FREEDOM = ("surge", "heave", "pitch")
+#: What a sampled pose gives the connector (:class:`SampledMotion`, :func:`connector_pose`).
+SAMPLED_DEGREES_OF_FREEDOM = ("surge", "sway", "heave", "pitch", "roll")
+#: The sampled degrees of freedom only a tendon in 3-D takes.
+OUT_OF_PLANE_DEGREES_OF_FREEDOM = ("sway", "roll")
 # drive columns (value, rate, acceleration or None) of each degree of freedom
 _COLUMNS = {"surge": (DRIVE_SURGE, DRIVE_SURGE_RATE, DRIVE_SURGE_ACCELERATION),
+            "sway": (DRIVE_SWAY, DRIVE_SWAY_RATE, DRIVE_SWAY_ACCELERATION),
             "heave": (DRIVE_HEAVE, DRIVE_HEAVE_RATE, DRIVE_HEAVE_ACCELERATION),
-            "pitch": (DRIVE_PITCH, DRIVE_PITCH_RATE, None)}
+            "pitch": (DRIVE_PITCH, DRIVE_PITCH_RATE, None),
+            "roll": (DRIVE_ROLL, DRIVE_ROLL_RATE, None)}
+#: How far a pose's quaternion may be from unit length and still be taken (then normalised).
+QUATERNION_TOLERANCE = 1e-3
+#: Bounds of a sampled pose [m, m, m, rad, rad]: those of the harmonic amplitudes (beyond any
+#: platform's motion, inside the small-slope model), sway as surge, roll as pitch.
+POSE_BOUNDS = {dof: SPEC_BY_NAME[f"{twin}_amplitude"].high for dof, twin in (
+    ("surge", "surge"), ("sway", "surge"), ("heave", "heave"), ("pitch", "pitch"),
+    ("roll", "pitch"))}
+#: Out-of-plane parts a planar tendon takes as zero (rounding of a quaternion) [m or rad].
+IN_PLANE_TOLERANCE = 1e-9
 
 
 def _fill(drive: np.ndarray, dof: str, value: np.ndarray, rate: np.ndarray,
@@ -293,13 +310,83 @@ def connector_states(states: np.ndarray, x: float, z: float) -> np.ndarray:
     return out
 
 
+def axis_tilt(qx: float, qy: float, qz: float, qw: float) -> tuple[float, float]:
+    """(pitch, roll) [rad] of the connector's axis under the rotation of the unit quaternion
+    (qx, qy, qz, qw) (REP-103: roll about x, pitch about y, yaw about z, in any order): the
+    body's z axis e = R e_z tilted towards +x by atan2(e_x, e_z) (the kernels' pitch) and
+    towards -y by atan2(-e_y, e_z) (their roll).
+
+    Without yaw, the pitch is the roll-pitch-yaw pitch exactly and the roll is to first order;
+    a yaw turns the tilt about z (pitch 0.1 rad under 90 deg of yaw tips the axis towards +y:
+    a roll of -0.1 rad). Yaw itself does not bend the tendon (torsion is not modelled).
+    """
+    ex = 2.0 * (qx * qz + qw * qy)
+    ey = 2.0 * (qy * qz - qw * qx)
+    ez = 1.0 - 2.0 * (qx * qx + qy * qy)
+    return math.atan2(ex, ez), math.atan2(-ey, ez)
+
+
+def connector_pose(position: tuple[float, float, float],
+                   orientation: tuple[float, float, float, float], spatial: bool
+                   ) -> tuple[str | None, dict[str, float]]:
+    """The connector's pose of one ``platform_motion`` sample, or why it is refused.
+
+    Parameters
+    ----------
+    position : tuple of float
+        (x, y, z) of the connector from its neutral position [m]: surge, sway, heave.
+    orientation : tuple of float
+        The platform's rotation as a quaternion (x, y, z, w), unit within
+        :data:`QUATERNION_TOLERANCE` (then normalised).
+    spatial : bool
+        The tendon is in 3-D; a planar one refuses sway and roll (beyond
+        :data:`IN_PLANE_TOLERANCE`).
+
+    Returns
+    -------
+    error : str or None
+        One line naming the component, its value and what is allowed; None if taken.
+    pose : dict
+        ``SAMPLED_DEGREES_OF_FREEDOM`` -> value [m or rad] (:func:`axis_tilt` for pitch and
+        roll); empty if refused.
+    """
+    values = (*position, *orientation)
+    if not all(math.isfinite(v) for v in values):
+        return f"platform_motion pose {values!r} is not finite", {}
+    norm = math.sqrt(sum(v * v for v in orientation))
+    if abs(norm - 1.0) > QUATERNION_TOLERANCE:
+        return (f"platform_motion orientation has length {norm:.6g}, not a unit quaternion "
+                f"(within {QUATERNION_TOLERANCE:g})"), {}
+    pitch, roll = axis_tilt(*(v / norm for v in orientation))
+    pose = {"surge": position[0], "sway": position[1], "heave": position[2], "pitch": pitch,
+            "roll": roll}
+    for dof, value in pose.items():
+        bound = POSE_BOUNDS[dof]
+        if abs(value) > bound:
+            unit = "rad" if dof in ("pitch", "roll") else "m"
+            return (f"platform_motion {dof} {value:.6g} {unit} is outside [{-bound:g}, "
+                    f"{bound:g}] {unit} (the small-slope model's range)"), {}
+    if not spatial:
+        out = {d: pose[d] for d in OUT_OF_PLANE_DEGREES_OF_FREEDOM
+               if abs(pose[d]) > IN_PLANE_TOLERANCE}
+        if out:
+            said = ", ".join(f"{d} {v:.6g} {'m' if d == 'sway' else 'rad'}"
+                             for d, v in out.items())
+            return (f"platform_motion pose leaves the x-z plane ({said}) but the tendon is "
+                    "planar: start the node with motion_out_of_plane true (or tendon_model "
+                    "'spatial')"), {}
+        for d in OUT_OF_PLANE_DEGREES_OF_FREEDOM:
+            pose[d] = 0.0
+    return None, pose
+
+
 class SampledMotion:
     """The platform's motion from timed samples (the ``topic`` source of the simulator node).
 
-    Samples (t, surge, heave, pitch) arrive in time order at 10 Hz to 1 kHz; between them the
-    motion is a cubic Hermite (Catmull-Rom) curve, so position and velocity are continuous and
-    the acceleration is that of the curve. After the last sample the last pose is held (rates
-    zero); before the first, the neutral pose.
+    Samples (t, surge, heave, pitch, and in 3-D sway and roll) arrive in time order at 10 Hz to
+    1 kHz; between them the motion is a cubic Hermite (Catmull-Rom) curve, so position and
+    velocity are continuous and the acceleration is that of the curve. After the last sample
+    the last pose is held (rates zero); before the first, the neutral pose.
 
     Parameters
     ----------
@@ -309,7 +396,7 @@ class SampledMotion:
 
     def __init__(self, keep: int = 64) -> None:
         self._t: deque[float] = deque(maxlen=keep)
-        self._pose: deque[tuple[float, float, float]] = deque(maxlen=keep)
+        self._pose: deque[tuple[float, ...]] = deque(maxlen=keep)  # SAMPLED_DEGREES_OF_FREEDOM
         self.refused = 0
 
     def clear(self) -> None:
@@ -330,9 +417,11 @@ class SampledMotion:
         """Time of the newest sample [s], None before the first."""
         return self._t[-1] if self._t else None
 
-    def add(self, t: float, surge: float, heave: float, pitch: float) -> str | None:
-        """Take one sample; returns why it was refused (and counts it), or None."""
-        values = (t, surge, heave, pitch)
+    def add(self, t: float, surge: float, heave: float, pitch: float, *, sway: float = 0.0,
+            roll: float = 0.0) -> str | None:
+        """Take one sample (positions [m], the axis' tilts [rad], see :func:`connector_pose`);
+        returns why it was refused (and counts it), or None."""
+        values = (t, surge, heave, pitch, sway, roll)
         if not all(math.isfinite(v) for v in values):
             reason = f"non-finite platform motion sample {values!r}"
         elif self._t and t <= self._t[-1]:
@@ -340,7 +429,8 @@ class SampledMotion:
                       f"({self._t[-1]:.6f} s)")
         else:
             self._t.append(float(t))
-            self._pose.append((float(surge), float(heave), float(pitch)))
+            self._pose.append((float(surge), float(sway), float(heave), float(pitch),
+                               float(roll)))
             return None
         self.refused += 1
         return reason
@@ -352,10 +442,10 @@ class SampledMotion:
         if not self._t:
             return out
         ts = np.asarray(self._t)
-        poses = np.asarray(self._pose)  # (K, 3)
+        poses = np.asarray(self._pose)  # (K, 5)
         for row, tk in zip(out, t):
             values = self._at(ts, poses, tk)
-            for k, dof in enumerate(DEGREES_OF_FREEDOM):
+            for k, dof in enumerate(SAMPLED_DEGREES_OF_FREEDOM):
                 col_value, col_rate, col_acc = _COLUMNS[dof]
                 row[col_value], row[col_rate] = values[0][k], values[1][k]
                 if col_acc is not None:
@@ -366,7 +456,7 @@ class SampledMotion:
     def _at(ts: np.ndarray, poses: np.ndarray, t: float
             ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """(pose, rate, acceleration) at t from the Catmull-Rom curve through the samples."""
-        zero = np.zeros(3)
+        zero = np.zeros(poses.shape[1])
         if t >= ts[-1] or ts.size == 1:  # held (one sample: the only pose)
             return poses[-1], zero, zero
         if t <= ts[0]:
@@ -393,7 +483,8 @@ class SampledMotion:
 
 class MotionLimiter:
     """Slew limit of a sampled platform motion: the connector moves at most ``speed`` [m/s]
-    and turns at most ``pitch_rate`` [rad/s], so a jump in the samples (a first pose far from
+    (surge and sway; heave at most ``heave_speed``) and turns at most ``pitch_rate`` [rad/s]
+    (pitch and roll), so a jump in the samples (a first pose far from
     neutral, a glitch, an adversary) becomes a ramp instead of an infinite velocity.
 
     ``limit(row, dt)`` takes the drive row wanted at the end of the next step and returns the
@@ -416,9 +507,12 @@ class MotionLimiter:
     def limit(self, row: np.ndarray, dt: float) -> np.ndarray:
         out = np.array(row, dtype=float)
         changed = False
-        for dof, bound in (("surge", self.speed), ("heave", self.heave_speed),
-                           ("pitch", self.pitch_rate)):
+        for dof, bound in (("surge", self.speed), ("sway", self.speed),
+                           ("heave", self.heave_speed), ("pitch", self.pitch_rate),
+                           ("roll", self.pitch_rate)):
             col_value, col_rate, col_acc = _COLUMNS[dof]
+            if col_value >= out.size:  # a planar row (PLANAR_DRIVE_COLUMNS): no sway, no roll
+                continue
             step = out[col_value] - self._last[col_value]
             if abs(step) > bound * dt:
                 rate = math.copysign(bound, step)

@@ -64,11 +64,16 @@ NODE_PARAMETERS: dict[str, tuple[Spec, ...]] = {
              "sample came for this long, ERROR (the last pose held) after 10 times it",
              default=0.5, low=1.0e-3, high=3600.0),
         Spec("motion_speed_limit", float, "m/s", "top_boundary motion: fastest the connector "
-             "follows its source in surge and heave (a jump becomes a ramp; heave also at most "
-             "the speed whose axial stress wave takes a quarter of the least tension)",
+             "follows its source in surge, sway and heave (a jump becomes a ramp; heave also at "
+             "most the speed whose axial stress wave takes a quarter of the least tension)",
              default=5.0, low=1.0e-3, high=100.0),
         Spec("motion_pitch_rate_limit", float, "rad/s", "top_boundary motion: fastest the "
-             "connector follows its source in pitch", default=0.2, low=1.0e-4, high=10.0),
+             "connector follows its source in pitch (and roll)", default=0.2, low=1.0e-4,
+             high=10.0),
+        _flag("motion_out_of_plane", "motion_source topic: platform_motion poses may leave the "
+              "x-z plane (sway, roll, yaw): the tendon is built in 3-D at start-up "
+              "(tendon_model 'auto' becomes 'spatial'); false keeps a planar tendon, which "
+              "refuses sway and roll"),
         Spec("max_steps_per_tick", int, "-", "Most steps taken in one pacing callback",
              default=2000, low=1, high=1000000),
         _flag("publish_clock", "Publish /clock so other nodes can run on sim time "

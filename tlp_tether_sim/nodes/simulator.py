@@ -56,7 +56,7 @@ from ..model import ParameterError, SimulationError, Stepper, TetherParameters
 from ..model.timestep import resolve_time_step
 from ..model.current import current_velocities
 from ..model.parameters import SPECS
-from ..model.motion import MotionLimiter, SampledMotion, heave_speed_limit
+from ..model.motion import MotionLimiter, SampledMotion, connector_pose, heave_speed_limit
 from ..model.presets import load_preset
 from .. import interface as ifc
 from .messages import StampedValues, damage_values, shape_path
@@ -69,26 +69,6 @@ LIMITS = ("tension_min", "tension_max")
 #: A platform_motion stamp further than this from the node's clock is refused [s] (a clock
 #: that far off is not the platform's; samples are used two sample intervals late).
 MOTION_STAMP_WINDOW = 2.0
-#: How far a pose's quaternion may be from unit length and still be taken (then normalised).
-QUATERNION_TOLERANCE = 1e-3
-
-
-def motion_pose_error(msg: PoseStamped) -> tuple[str | None, float]:
-    """(why a platform_motion pose is refused or None, the pitch about y [rad]): every
-    component finite (a NaN orientation read as +90 deg of pitch), a unit quaternion."""
-    p, o = msg.pose.position, msg.pose.orientation
-    values = (p.x, p.y, p.z, o.x, o.y, o.z, o.w)
-    if not all(math.isfinite(v) for v in values):
-        return f"platform_motion pose {values!r} is not finite", 0.0
-    norm = math.sqrt(o.x * o.x + o.y * o.y + o.z * o.z + o.w * o.w)
-    if abs(norm - 1.0) > QUATERNION_TOLERANCE:
-        return (f"platform_motion orientation has length {norm:.6g}, not a unit quaternion "
-                f"(within {QUATERNION_TOLERANCE:g})"), 0.0
-    # rotation about y of the connector's axis (the pitch of roll-pitch-yaw)
-    sine = 2.0 * (o.w * o.y - o.z * o.x) / (norm * norm)
-    return None, math.asin(max(-1.0, min(1.0, sine)))
-
-
 class Simulator(PacedNode):
     """The tether simulator node (see the module docstring for its interface)."""
 
@@ -96,11 +76,14 @@ class Simulator(PacedNode):
         super().__init__("simulator", **kwargs)
         preset = self.declare_setting("preset")
         self.allow_live_limits = self.declare_setting("allow_live_limits")
+        out_of_plane = self.declare_setting("motion_out_of_plane")
         defaults = load_preset(preset).to_dict()
         values = declare_specs(self, [s.name for s in SPECS], defaults,
                                writable=LIMITS if self.allow_live_limits else ())
         self.params = TetherParameters(**values)  # refuses bad values with the reason
         self.top = self.params.top
+        if out_of_plane:  # the tendon's dimension is fixed when it is built, not by a message
+            self.params = spatial_for_poses(self.params)
         resolve_time_step(self.params, explicit=True)  # a harmonic platform motion it resolves
 
         self.declare_settings()
@@ -449,6 +432,7 @@ class Simulator(PacedNode):
             "base_moment_nm": f"{w['moment']:.6g}",
             **damage_values(self._damage, self.stepper.beam.x),
             "top_boundary": self.top.kind.value,
+            "tendon_model": "spatial" if s.dims == 3 else "planar",
             **{f"top_force_{a}_n": f"{f:.6g}" for a, f in zip("xyz", s.platform_force_3d)},
             "status": s.status,
         }
@@ -504,14 +488,17 @@ class Simulator(PacedNode):
 
     @locked
     def _on_motion(self, msg: PoseStamped) -> None:
-        """A platform_motion sample: stamp to sim time, pitch from the orientation."""
+        """A platform_motion sample: stamp to sim time, surge, sway, heave and the tilt of the
+        connector's axis from the orientation (:func:`~..model.motion.connector_pose`)."""
         if self.sampled is None:
             self.refused_motion_samples += 1
             self.get_logger().warning(
                 f"platform_motion refused: the top is {self.top} (it needs motion (topic))",
                 throttle_duration_sec=2.0)
             return
-        error, pitch = motion_pose_error(msg)
+        p, o = msg.pose.position, msg.pose.orientation
+        error, pose = connector_pose((p.x, p.y, p.z), (o.x, o.y, o.z, o.w),
+                                     spatial=self.stepper.dims == 3)
         stamp = msg.header.stamp.sec + msg.header.stamp.nanosec * 1e-9
         now = self.get_clock().now().nanoseconds * 1e-9
         if stamp == 0.0:  # not stamped (e.g. ros2 topic pub): taken as received now
@@ -521,8 +508,8 @@ class Simulator(PacedNode):
             error = (f"platform_motion stamp {stamp:.6f} s is {stamp - now:+.3g} s from the "
                      f"node's clock (allowed within {MOTION_STAMP_WINDOW:g} s)")
         if error is None:
-            error = self.sampled.add(self._stamp_to_sim(stamp), msg.pose.position.x,
-                                     msg.pose.position.z, pitch)
+            error = self.sampled.add(self._stamp_to_sim(stamp), pose["surge"], pose["heave"],
+                                     pose["pitch"], sway=pose["sway"], roll=pose["roll"])
         if error:
             self.refused_motion_samples += 1
             self._motion_refusal = error
@@ -586,6 +573,25 @@ class Simulator(PacedNode):
         if any(p.name in RATE_PARAMETERS for p in params):
             self._apply_rates()
             self._anchor()
+
+
+def spatial_for_poses(params: TetherParameters) -> TetherParameters:
+    """``params`` with the tendon in 3-D for ``motion_out_of_plane`` (poses with sway, roll
+    and yaw on ``platform_motion``): ``tendon_model`` 'auto' becomes 'spatial'.
+
+    Raises
+    ------
+    ParameterError
+        If the top does not take ``platform_motion`` or ``tendon_model`` is 'planar'.
+    """
+    if not params.top.sampled:
+        raise ParameterError(f"parameter 'motion_out_of_plane' = True needs top_boundary "
+                             f"'motion' with motion_source 'topic' (the top is {params.top})")
+    if params.tendon_model == "planar":
+        raise ParameterError("parameter 'motion_out_of_plane' = True needs a tendon in 3-D: "
+                             "tendon_model 'planar' cannot take sway or roll ('auto' or "
+                             "'spatial')")
+    return params.replace(tendon_model="spatial")
 
 
 def main(args: list[str] | None = None) -> int:
