@@ -4,6 +4,8 @@ coupled step."""
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 import pytest
 
@@ -110,6 +112,59 @@ def test_heading_45_loads_the_tendons_symmetric_about_it_alike(oblique_run):
     # the up-wave and down-wave tendons, not mirror images, differ (by 2 % here)
     assert abs(np.std(t["stern_1"].tension[1000:]) / np.std(t["bow_1"].tension[1000:])
                - 1.0) > 0.01
+
+
+#: Rotating the layout and the sea together, connectors' first-order kinematics: only rounding
+#: differs (the phases k (x cos b + y sin b) and every projection summed in another order).
+#: Measured on the run below: 1.9e-11 on the tensions' std, 4.7e-11 on the tips' transverse
+#: resultant, 1.4e-8 on the max of the tops' horizontal force (a resultant about 1 % of the
+#: tension: the rounding of the tension, T x slope, amplified a hundred times).
+ROTATED = 1e-7
+#: With the second-order kinematics (the default) the fixed-axis roll-pitch-yaw angles break
+#: it at second order, as for the mirror above: Rz(a) Rz(psi) Ry(theta) Rx(phi) Rz(-a) is not
+#: Rz(psi) Ry(theta') Rx(phi') with the turned (phi', theta'), the two differing by products
+#: like roll x pitch. Measured 1.5e-5 on the tensions' std, 1.8e-4 on the max of the tops'
+#: horizontal force, 2.0e-4 on the max of the tips' transverse resultant.
+SECOND_ORDER_ROTATED = 1e-3
+
+
+def turned(angle: float, changes: dict) -> Layout:
+    """The benchmark layout with every tendon (anchor and fairlead: each anchor is straight
+    below its fairlead) turned by ``angle`` [deg] about z, and the sea (waves, spreading and
+    current) turned with it."""
+    layout = Layout.load(BENCHMARK, {**changes, "wave_heading": angle, "current_heading": angle})
+    c, s = np.cos(np.radians(angle)), np.sin(np.radians(angle))
+    return dataclasses.replace(layout, tendons=tuple(
+        dataclasses.replace(t, x=c * t.x - s * t.y, y=s * t.x + c * t.y)
+        for t in layout.tendons))
+
+
+@pytest.mark.parametrize("kinematics, tolerance", [(FIRST_ORDER, ROTATED),
+                                                   (SECOND_ORDER, SECOND_ORDER_ROTATED)])
+def test_turning_the_layout_and_the_sea_together_changes_no_tendons_statistics(kinematics,
+                                                                              tolerance):
+    # the benchmark (strip-theory hull: one column on the axis, equal roll and pitch
+    # inertia, so nothing of it depends on the heading) in its Hs 6 m cos-2s sea and 0.5 m/s
+    # current, once as published (heading 0) and once with everything turned 30 deg about
+    # z; 50 s, the statistics after the 20 s build-up. Tendons in 3-D both times
+    changes = {"nodes": 10, "tendon_model": "spatial", "spreading": "cos2s"}
+    runs = [TendonSet(turned(angle, changes), kinematics=kinematics).advance(2500).tendons
+            for angle in (0.0, 30.0)]
+    late = slice(1000, None)
+    for name in runs[0]:
+        a, b = (r[name] for r in runs)
+
+        def signals(r):
+            return {"tension": r.tension,
+                    "tip transverse": np.hypot(r.tip_transverse_displacement,
+                                               r.tip_out_of_plane_displacement),
+                    "top horizontal force": np.hypot(r.top_force_x, r.top_force_y)}
+        sa, sb = signals(a), signals(b)
+        assert np.std(sa["tension"][late]) > 1e5  # the sea loads them [N]
+        for what in sa:
+            for stat in (np.std, np.max):
+                x, y = stat(sa[what][late]), stat(sb[what][late])
+                assert y == pytest.approx(x, rel=tolerance), (name, what, stat.__name__)
 
 
 #: 3-D kernels against the planar ones on one case (as test_spatial.ROUNDING).
