@@ -10,7 +10,8 @@ import numpy as np
 import pytest
 
 from tlp_tether_sim.cli import main
-from tlp_tether_sim.model.coupled_platform import PLATFORM_COLUMNS, PLATFORM_DOFS
+from tlp_tether_sim.model.coupled_platform import (PLATFORM_COLUMNS, PLATFORM_DOFS,
+                                                    platform_modes, static_tensions)
 from tlp_tether_sim.model.hull import Hull
 from tlp_tether_sim.model.layout import Layout
 from tlp_tether_sim.model.rigid_motion import FIRST_ORDER, SECOND_ORDER
@@ -71,6 +72,32 @@ def test_free_decay_at_the_period_of_the_linear_modes(dof, offset, steps):
         planar.displace_platform(surge=offset)
         surge = planar.advance(steps).platform.surge
         assert np.abs(motion - surge).max() <= 1e-9 * offset
+
+
+@pytest.mark.parametrize("dof, offset, steps", [("yaw", 1e-3, 2500), ("heave", 0.01, 1000)])
+def test_free_decay_of_the_layout_as_published_rings_at_the_static_tension_period(dof, offset,
+                                                                                  steps):
+    # the benchmark's own tendons (MAP's 3.833 MN, not pretensioned to the hull): the hull
+    # settles 8 mm up where they carry 3.914 MN each, and rings at the periods linearised
+    # about those tensions (platform_modes(pretension='static')), 0.5 %; about the nominal
+    # tension the yaw period is 1.1 % long (measured: static -0.004 %, nominal -1.06 % in yaw;
+    # heave, EA/L, +0.025 % either way)
+    layout = Layout.load(BENCHMARK, CALM)
+    hull = Hull.load(layout.hull)
+    tendons = TendonSet(layout)
+    settled = np.array([s.tension for s in tendons.steppers])
+    assert static_tensions(hull, layout) == pytest.approx(settled, rel=1e-9)
+    assert settled / layout.base.tension - 1.0 == pytest.approx(0.0211, abs=5e-4)
+    tendons.displace_platform(**{dof: offset})
+    result = tendons.advance(steps)
+    j = PLATFORM_DOFS.index(dof)
+    motion = result.platform[:, PLATFORM_COLUMNS.index(dof)] - tendons.coupled.static_position[j]
+    period = mean_period(result.platform[:, 0], motion)[0]
+    static = platform_modes(hull, layout, pretension="static").periods[j]
+    assert period == pytest.approx(static, rel=0.005)
+    nominal = platform_modes(hull, layout).periods[j]
+    if dof == "yaw":  # the nominal tension's prediction misses it
+        assert abs(period / nominal - 1.0) > 0.01
 
 
 #: Heading 45 deg: the mirror in the line y = x maps the sea, the hull and the layout onto

@@ -115,17 +115,24 @@ def modes_report(params: TetherParameters, count: int = 5) -> dict[str, Any]:
     })
 
 
-def platform_report(layout: "Layout", path: str) -> dict[str, Any]:
+def platform_report(layout: "Layout", path: str, pretension: str = "nominal"
+                    ) -> dict[str, Any]:
     """The coupled platform's linear modes of ``layout`` read from ``path``
-    (``modes --layout``)."""
-    from .model.coupled_platform import platform_modes
+    (``modes --layout``), linearised about the tendons' ``pretension`` tensions ('nominal'
+    or 'static', :data:`~.model.coupled_platform.PRETENSIONS`)."""
+    from .model.coupled_platform import PRETENSIONS, at_tensions, platform_modes, static_tensions
     from .model.hull import Hull
 
+    if pretension not in PRETENSIONS:
+        raise ParameterError(f"--pretension {pretension!r}; allowed: {', '.join(PRETENSIONS)}")
     if layout.hull is None:
         raise ParameterError(f"layout {path!r} names no hull: no platform to analyse")
     from .model.tendon_stiffness import DOFS, METHODS, layout_stiffness
 
-    m = platform_modes(Hull.load(layout.hull), layout)
+    hull = Hull.load(layout.hull)
+    if pretension == "static":  # every linearisation about the coupled static equilibrium
+        layout = at_tensions(layout, static_tensions(hull, layout))
+    m = platform_modes(hull, layout)
 
     def per_dof(values) -> dict[str, float]:
         return dict(zip(DOFS, map(float, values)))
@@ -137,6 +144,8 @@ def platform_report(layout: "Layout", path: str) -> dict[str, Any]:
             "platform_periods_massless_tendons_s": per_dof(m.massless_periods),
             "tendon_share_of_restoring": per_dof(m.tendon_share),
             "excess_buoyancy_n": m.excess_buoyancy, "pretension_n": m.pretension,
+            "pretension_basis": pretension,
+            "tendon_tensions_n": {t.name: t.params.tension for t in layout.tendons},
             "tendon_stiffness_6x6": {"dofs": list(DOFS), **{
                 method: layout_stiffness(layout, method).tolist() for method in METHODS}}}
 
@@ -151,11 +160,13 @@ def cmd_modes(args: argparse.Namespace) -> int:
             layout = Layout.load(args.layout, _model_changes(args), platform="coupled")
             damaged = damaged_condition(layout, tuple(args.without))
             params = layout.base
-            platform = platform_report(layout.without(*args.without), args.layout)
+            platform = platform_report(layout.without(*args.without), args.layout,
+                                       args.pretension)
             platform["damaged"] = damaged.to_dict()
         else:
             layout = Layout.load(args.layout, _model_changes(args), platform="prescribed")
-            params, platform = layout.base, platform_report(layout, args.layout)
+            params, platform = layout.base, platform_report(layout, args.layout,
+                                                            args.pretension)
     elif args.without:
         raise ParameterError("--without needs --layout (a layout file with a hull)")
     else:
@@ -177,7 +188,8 @@ def cmd_modes(args: argparse.Namespace) -> int:
         bare = platform["platform_periods_massless_tendons_s"]
         share = platform["tendon_share_of_restoring"]
         print(f"platform {platform['hull']} held by {platform['tendons']} tendons "
-              f"({platform['pretension_n'] / 1e6:.5g} MN pretension, excess buoyancy "
+              f"({platform['pretension_n'] / 1e6:.5g} MN pretension, "
+              f"{platform['pretension_basis']}, excess buoyancy "
               f"{platform['excess_buoyancy_n'] / 1e6:.5g} MN):")
         quasi = platform["platform_periods_quasi_static_tendons_s"]
         for dof in platform["dofs"]:
@@ -856,6 +868,12 @@ def build_parser() -> argparse.ArgumentParser:
                    help="with --layout: the damaged condition, tendon NAME lost (repeatable): "
                    "the static offset (and its linear prediction), the remaining tendons' "
                    "static tensions and the periods without it")
+    p.add_argument("--pretension", default="nominal",
+                   help="with --layout: the tendons' tensions the periods and the 6x6 "
+                   "stiffness are linearised about: 'nominal', the layout's (the benchmark's "
+                   "published stiffness: MAP's 3.833 MN), or 'static', those of the coupled "
+                   "static equilibrium in calm water (where the coupled hull settles and its "
+                   "free decays ring)")
     p.set_defaults(func=cmd_modes)
 
     p = sub.add_parser("platform-rao", help="a hull's RAOs at a tendon connector, as a "

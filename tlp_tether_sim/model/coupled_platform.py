@@ -748,18 +748,60 @@ def dynamic_stiffness(layout: Layout, omega: float,
     return k
 
 
+#: The tendons' tensions a linearisation of the platform takes (:func:`platform_modes`):
+#: 'nominal', each tendon's ``tension`` as the layout gives it (the benchmark's: MAP's 3.833 MN
+#: at the fairlead, the basis of its published stiffness), or 'static', the top tensions of
+#: the coupled static equilibrium in calm water (:func:`static_tensions`), where the coupled
+#: hull settles and its free decays ring.
+PRETENSIONS = ("nominal", "static")
+
+
+def static_tensions(hull: Hull, layout: Layout) -> np.ndarray:
+    """The tendons' top tensions [N] (T,) at the coupled static equilibrium in calm water.
+
+    The hull's unbalanced static load (its excess buoyancy and the moments of buoyancy and
+    weight, less the tendons' nominal tensions and their moments) moves it by
+    xi = K^-1 F (K: hydrostatics and the tendons' springs, :meth:`.Hull.stiffness`), which
+    stretches each tendon by its connector's vertical displacement: T = T_0 + (EA / L) dz.
+    First order in xi (the benchmark: 8 mm of rise, 2.2 % of tension; the neglected terms are
+    of order dz / L ~ 5e-5 of it).
+    """
+    springs = layout_tendons(layout)
+    moored = hull.moored_by(springs, "")
+    load = np.array(hull.static_load(), dtype=float)
+    for t in springs:  # the nominal tensions pull each connector down
+        pull = np.array([0.0, 0.0, -t.tension])
+        load[:3] += pull
+        load[3:] += np.cross([t.x, t.y, t.z], pull)
+    xi = np.linalg.lstsq(moored.stiffness(), load, rcond=None)[0]
+    return np.array([t.tension + t.stiffness * float(rigid_map(t.x, t.y, t.z)[2] @ xi)
+                     for t in springs])
+
+
+def at_tensions(layout: Layout, tensions: np.ndarray) -> Layout:
+    """``layout`` with tendon i's ``tension`` ``tensions[i]`` [N]."""
+    return replace(layout, tendons=tuple(replace(t, params=t.params.replace(tension=float(f)))
+                                         for t, f in zip(layout.tendons, tensions)))
+
+
 @single_blas  # ~270 dense solves of a tendon's interior: 4.7 CPU s on busy cores, 0.08 on one
 def platform_modes(hull: Hull, layout: Layout,
                    tendons: tuple[HullTendon, ...] | None = None,
-                   tolerance: float = 1e-10, iterations: int = 60) -> PlatformModes:
+                   tolerance: float = 1e-10, iterations: int = 60,
+                   pretension: str = "nominal") -> PlatformModes:
     """Natural periods of ``hull`` held by ``layout``'s tendons (linear, long-wave added
     mass) and the tendons' share of the restoring; ``tendons`` are :func:`layout_tendons`
-    when the caller has them already.
+    when the caller has them already (nominal tensions only).
 
     ``periods``: each mode's frequency omega_j a fixed point of the hull's eigenproblem with
     the tendons' dynamic stiffness at omega_j (:func:`dynamic_stiffness`), from the
     quasi-static period (springs and a third of each tendon's mass), to ``tolerance``.
+    ``pretension`` (:data:`PRETENSIONS`): the tendons' tensions the linearisation takes.
     """
+    if pretension not in PRETENSIONS:
+        raise ValueError(f"pretension {pretension!r}; allowed: {', '.join(PRETENSIONS)}")
+    if pretension == "static":
+        layout, tendons = at_tensions(layout, static_tensions(hull, layout)), None
     tendons = layout_tendons(layout) if tendons is None else tendons
     moored = hull.moored_by(tendons, f"held by the {len(tendons)} tendons of {layout.name}")
     massless = hull.moored_by(tuple(HullTendon(t.x, t.y, t.z, t.stiffness, t.length, t.tension,
@@ -1217,6 +1259,7 @@ class CoupledPlatform:
 
 
 __all__ = ["CoupledPlatform", "MemoryStates", "PlatformModes", "PlatformRecords",
-           "dynamic_stiffness", "platform_modes", "run_coupled_steps", "PLATFORM_COLUMNS",
+           "dynamic_stiffness", "platform_modes", "static_tensions", "at_tensions",
+           "PRETENSIONS", "run_coupled_steps", "PLATFORM_COLUMNS",
            "PLATFORM_DOFS", "PLATFORM_UNITS", "STATE_ROWS", "layout_tendons",
            "tendon_lateral_stiffness"]
