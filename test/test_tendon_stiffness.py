@@ -212,6 +212,26 @@ def test_modes_prints_the_6x6_and_keeps_its_periods(capsys):
     assert " 1.9804e+05 " in out and " 3.0750e+10 " in out
 
 
+def test_modes_linearises_about_the_static_tensions_when_asked(capsys):
+    assert main(["modes", "--layout", BENCHMARK, "--pretension", "static", "--json"]) == 0
+    report = json.loads(capsys.readouterr().out)["platform"]
+    assert report["pretension_basis"] == "static"
+    tensions = np.array(list(report["tendon_tensions_n"].values()))
+    # the hull's excess buoyancy over the nominal pull, less what its water plane takes
+    assert tensions == pytest.approx(3.91394e6, rel=1e-5)
+    assert report["pretension_n"] == pytest.approx(tensions.sum(), rel=1e-12)
+    periods = report["platform_periods_s"]
+    assert periods["yaw"] == pytest.approx(10.681, abs=0.001)
+    assert periods["surge"] == pytest.approx(65.38, abs=0.01)
+    k = np.array(report["tendon_stiffness_6x6"]["springs"])
+    nominal = layout_stiffness(Layout.load(BENCHMARK))
+    # the geometric stiffness grows with the tension, the axial springs do not
+    assert k[0, 0] / nominal[0, 0] == pytest.approx(tensions[0] / 3.833e6, rel=2e-3)
+    assert k[2, 2] == pytest.approx(nominal[2, 2], rel=1e-12)
+    assert main(["modes", "--layout", BENCHMARK, "--pretension", "mean"]) == 2
+    assert "--pretension 'mean'; allowed: nominal, static" in capsys.readouterr().err
+
+
 def test_the_coupled_benchmark_floats_where_its_tendons_balance_the_hull():
     # r-test's lines carry 30.67 MN, this package's hull displaces 31.33 MN more than it
     # weighs: at rest the platform rises until the tendons' stretch and the water plane take
