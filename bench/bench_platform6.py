@@ -1,7 +1,7 @@
 """Cost of the coupled platform in six degrees of freedom with its tendons in 3-D, against the
 same tendons under the same top motion without the platform, and against the planar step.
 
-    python bench/bench_platform6.py [--layout FILE] [--tendons 16] [--nodes 50] [--hs 15]
+    python bench/bench_platform6.py [--layout FILE] [--tendons 16] [--nodes 50] [--hs 6]
         [--duration 100] [--heading 30] [--spreading cos2s|none] [--directions 10]
 
 The layout's hull held by ``--tendons`` of its base tendon (the benchmark as published by
@@ -18,7 +18,11 @@ run:
   corrections);
 * ``planar``: the same layout in a head sea with planar tendons (surge, heave, pitch).
 
-Not a test: read the ratios of one run (the machine may be shared).
+Every cost is CPU time of this process (``time.process_time``), as ``bench_layout.py``: on a
+shared machine the wall time of a ``nice``d run is mostly the time it waited for a core (with
+both cores busy at nice 0, a nice-10 process gets about a tenth of one), and it read the same
+0.15-0.43 s a step for both cases whatever their work. The wall time is shown beside it
+(``wall/CPU``: 1 on an idle machine). Not a test: read the ratios of one run.
 """
 
 from __future__ import annotations
@@ -61,7 +65,7 @@ def drives_from(tendons: TendonSet, platform: np.ndarray) -> list[np.ndarray]:
 
 
 def prescribed(layout: Layout, start: np.ndarray, drives: list[np.ndarray], steps: int) -> float:
-    """Wall time [s] of the same tendons as a prescribed set (one compiled call a block, the
+    """CPU time [s] of the same tendons as a prescribed set (one compiled call a block, the
     sea's arrays shared) under the coupled run's connector ``drives``, from their static shapes
     under the ``start`` rows (T, DRIVE_COLUMNS)."""
     tendons = TendonSet(replace(layout, platform="prescribed", hull=None))
@@ -74,33 +78,34 @@ def prescribed(layout: Layout, start: np.ndarray, drives: list[np.ndarray], step
         return [np.ascontiguousarray(d[done:done + n]) for d in drives]
 
     tendons.drives = rows
-    start = time.perf_counter()
+    start = time.process_time()
     for done in range(0, steps, BLOCK):
         tendons.advance(min(BLOCK, steps - done))
-    return time.perf_counter() - start
+    return time.process_time() - start
 
 
-def run(tendons: TendonSet, steps: int) -> tuple[float, float, np.ndarray]:
-    """(wall time of the blocks [s], of which the forcing [s], the platform's record)."""
+def run(tendons: TendonSet, steps: int) -> tuple[float, float, float, np.ndarray]:
+    """(CPU time of the blocks [s], of which the forcing [s], their wall time [s], the
+    platform's record)."""
     c = tendons.coupled
     forcing = 0.0
     original = c.forcing
 
     def timed(t0: float, n: int) -> np.ndarray:
         nonlocal forcing
-        start = time.perf_counter()
+        start = time.process_time()
         out = original(t0, n)
-        forcing += time.perf_counter() - start
+        forcing += time.process_time() - start
         return out
 
     c.forcing = timed
     records = []
-    start = time.perf_counter()
+    start, wall = time.process_time(), time.perf_counter()
     for k in range(0, steps, BLOCK):
         records.append(tendons.advance(min(BLOCK, steps - k)).platform)
-    wall = time.perf_counter() - start
+    cpu, wall = time.process_time() - start, time.perf_counter() - wall
     c.forcing = original
-    return wall, forcing, np.vstack(records)
+    return cpu, forcing, wall, np.vstack(records)
 
 
 def main() -> None:
@@ -110,7 +115,9 @@ def main() -> None:
                         help="layout file (its base tendon and hull)")
     parser.add_argument("--tendons", type=int, default=16)
     parser.add_argument("--nodes", type=int, default=50)
-    parser.add_argument("--hs", type=float, default=15.0, help="significant wave height [m]")
+    parser.add_argument("--hs", type=float, default=6.0,
+                        help="significant wave height [m] (the benchmark's; at Tp = 10 s at "
+                        "most 9.2 m, DNV-RP-C205's steepness)")
     parser.add_argument("--duration", type=float, default=100.0, help="simulated seconds [s]")
     parser.add_argument("--heading", type=float, default=30.0, help="wave heading [deg]")
     parser.add_argument("--spreading", default="cos2s", help="none or cos2s")
@@ -130,21 +137,21 @@ def main() -> None:
     print(f"{args.tendons} tendons, N = {args.nodes}, Hs = {args.hs:g} m, {args.duration:g} s; "
           f"3-D sea towards {args.heading:g} deg, spreading {args.spreading}")
     print(f"{'case':<12}{'RTF':>8}{'us/step':>10}{'us/tendon-step':>16}{'its/step':>10}"
-          f"{'forcing':>9}{'tendons':>9}{'platform':>10}")
+          f"{'forcing':>9}{'tendons':>9}{'platform':>10}{'wall/CPU':>10}  (CPU time)")
     for name, changes in (("6-DOF, 3-D", spatial), ("planar", planar)):
         layout = coupled_layout(args.tendons, changes, **kwargs)
         tendons = TendonSet(layout)
         start = tendons.coupled.drive_rows()  # at the static position
         steps = int(round(args.duration / layout.base.time_step))
-        wall, forcing, platform = run(tendons, steps)
+        cpu, forcing, wall, platform = run(tendons, steps)
         its = sum(s.iterations for s in tendons.steppers) / (steps * args.tendons)
         alone = prescribed(layout, start, drives_from(tendons, platform), steps)
-        share = {"forcing": forcing / wall, "tendons": alone / wall}
+        share = {"forcing": forcing / cpu, "tendons": alone / cpu}
         share["platform"] = 1.0 - share["forcing"] - share["tendons"]
-        us = wall / steps * 1e6
-        print(f"{name:<12}{args.duration / wall:8.0f}{us:10.1f}{us / args.tendons:16.2f}"
+        us = cpu / steps * 1e6
+        print(f"{name:<12}{args.duration / cpu:8.0f}{us:10.1f}{us / args.tendons:16.2f}"
               f"{its:10.3f}{100 * share['forcing']:8.1f}%{100 * share['tendons']:8.1f}%"
-              f"{100 * share['platform']:9.1f}%", flush=True)
+              f"{100 * share['platform']:9.1f}%{wall / cpu:10.2f}", flush=True)
         moved = [PLATFORM_COLUMNS[1 + j] for j in range(6) if np.abs(platform[:, 1 + j]).max() > 0]
         print(f"{'':<12}platform moves in {', '.join(moved)}")
 
