@@ -1,13 +1,17 @@
 """CPU of the simulator node at real time against a bare rclpy executor, in the same run.
 
     .venv/bin/python bench/bench_node_cpu.py [--nodes 100] [--seconds 30] [--repeat 3]
-        [--layout-tendons 16 --layout-nodes 50 --hs 15] [--benchmark [--benchmark-hs 3 --tp 8]]
+        [--layout-tendons 16 --layout-nodes 50 --hs 15 [--layout-base mit_nrel_tlp_tendon]]
+        [--benchmark [--benchmark-hs 3 --tp 8]] [--heading 30 [--spreading cos2s]]
 
 The ``tlp_tendon`` preset (its top moved by the platform's RAOs, in a JONSWAP sea with a
 current) runs at the same N beside the force-driven tether. With ``--layout-tendons T`` the
 layout_simulator with T tendons of N = ``--layout-nodes`` on the coupled MIT/NREL hull (the
 layouts of ``bench_layout.py``) in a JONSWAP sea of ``--hs``
-joins the cases, publishing every tendon's topics at 50 Hz. With ``--benchmark`` the
+joins the cases, publishing every tendon's topics at 50 Hz (``--layout-base
+mit_nrel_tlp_tendon``: the benchmark's own tendon instead of the paper's). ``--heading`` turns
+every layout's waves and current (its tendons in 3-D, its hull in six degrees of freedom),
+``--spreading cos2s`` spreads them. With ``--benchmark`` the
 layout_simulator runs the benchmark as published (``mit_nrel_tlp_benchmark_layout``, its 8 tendons
 at N = ``--layout-nodes``) in a JONSWAP sea of ``--benchmark-hs`` and ``--tp`` (default 3 m, 8 s: a
 stern tendon buckles at 28 s in its own 6 m, 10 s sea at N = 50 on the strip theory), twice: on the
@@ -140,17 +144,23 @@ def stop(proc: subprocess.Popen) -> None:
         proc.kill()
 
 
-def layout_file(count: int, folder: str) -> str:
-    """A layout file of ``count`` tendons on the coupled hull (bench_layout's), in ``folder``."""
+#: The layouts of ``--layout-tendons``: the base tendon and the layout file of its hull.
+LAYOUT_BASES = {"tlp_tendon": "paper_tendon_mit_nrel_hull_layout.yaml",
+                "mit_nrel_tlp_tendon": "mit_nrel_tlp_benchmark_layout.yaml"}
+
+
+def layout_file(count: int, folder: str, base: str = "tlp_tendon") -> str:
+    """A layout file of ``count`` tendons of ``base`` (:data:`LAYOUT_BASES`) on the coupled
+    hull (bench_layout's), in ``folder``."""
     import yaml
 
     sys.path.insert(0, os.path.dirname(__file__))
     from bench_layout import coupled_layout
 
-    lay = coupled_layout(count, {})
-    path = os.path.join(folder, f"coupled_{count}.yaml")
+    lay = coupled_layout(count, {}, path=LAYOUT_BASES[base])
+    path = os.path.join(folder, f"coupled_{count}_{base}.yaml")
     with open(path, "w") as fh:
-        yaml.safe_dump({"name": lay.name.replace(" ", "_"), "base": "tlp_tendon",
+        yaml.safe_dump({"name": lay.name.replace(" ", "_"), "base": base,
                         "platform": "coupled", "hull": str(lay.hull),
                         "tendons": [{"name": t.name, "x": t.x, "y": t.y,
                                      "overrides": {"tension": t.params.tension}}
@@ -186,6 +196,13 @@ def main() -> None:
     parser.add_argument("--layout-tendons", type=int, default=0)
     parser.add_argument("--layout-nodes", type=int, default=50)
     parser.add_argument("--hs", type=float, default=15.0)
+    parser.add_argument("--layout-base", default="tlp_tendon", choices=sorted(LAYOUT_BASES),
+                        help="the tendon of --layout-tendons: the paper's steel tendon or the "
+                        "benchmark's (Hs at most 9.2 m in its Tp = 10 s sea)")
+    parser.add_argument("--heading", type=float, default=None,
+                        help="the layouts' wave and current heading [deg]: their tendons in "
+                        "3-D and the hull in six degrees of freedom (default: the files')")
+    parser.add_argument("--spreading", default=None, help="the layouts' spreading (cos2s)")
     parser.add_argument("--benchmark", action="store_true",
                         help="the benchmark's 8 tendons on the strip theory and on the panel "
                         "data with the sum-frequency loads")
@@ -222,12 +239,21 @@ def main() -> None:
                 "-p", f"nodes:={args.layout_nodes}",
                 "-p", f"significant_wave_height:={args.benchmark_hs}",
                 "-p", f"peak_period:={args.tp}"]
+    sea = [] if args.heading is None else ["-p", f"wave_heading:={args.heading}",
+                                           "-p", f"current_heading:={args.heading}"]
+    if args.spreading is not None:
+        sea += ["-p", f"spreading:={args.spreading}"]
+    if sea:  # every layout case in that sea
+        for command in (c for c in cases.values() if "layout_simulator" in c[2]):
+            command += sea
     if args.layout_tendons:
-        path = layout_file(args.layout_tendons, folder)
-        cases[f"layout {args.layout_tendons} x N = {args.layout_nodes}, Hs {args.hs:g}, 50 Hz"] = [
+        path = layout_file(args.layout_tendons, folder, args.layout_base)
+        label = "" if args.layout_base == "tlp_tendon" else f" {args.layout_base}"
+        cases[f"layout {args.layout_tendons}{label} x N = {args.layout_nodes}, Hs {args.hs:g}, "
+              "50 Hz"] = [
             sys.executable, "-m", "tlp_tether_sim.nodes.layout_simulator", "--ros-args",
             "-p", f"layout:={path}", "-p", f"nodes:={args.layout_nodes}",
-            "-p", f"significant_wave_height:={args.hs}"]
+            "-p", f"significant_wave_height:={args.hs}", *sea]
     pace = Pace() if args.pace else None
     results: dict[str, list[float]] = {name: [] for name in cases}
     load = [os.getloadavg()[0]]

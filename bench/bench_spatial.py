@@ -102,7 +102,7 @@ def breakdown(s: Stepper) -> dict[str, float]:
     res = np.zeros_like(s.q)
     drive = s.drive
     row = np.zeros(len(RECORD_COLUMNS))
-    envelope = np.zeros((3, s.params.nodes + 1))
+    envelope = np.zeros_like(s._envelope)  # the stepper's own shape (4, N + 1)
     kin = _per_call(_kinematics, sea, scheme, scratch, s.time)
     residual = _per_call(_residual, tether, scratch.kin, s.q, s.qd, s.qdd, s.tension, res)
     band = scratch.band.copy()
