@@ -18,11 +18,11 @@ run:
   corrections);
 * ``planar``: the same layout in a head sea with planar tendons (surge, heave, pitch).
 
-Every cost is CPU time of this process (``time.process_time``), as ``bench_layout.py``: on a
-shared machine the wall time of a ``nice``d run is mostly the time it waited for a core (with
-both cores busy at nice 0, a nice-10 process gets about a tenth of one), and it read the same
-0.15-0.43 s a step for both cases whatever their work. The wall time is shown beside it
-(``wall/CPU``: 1 on an idle machine). Not a test: read the ratios of one run.
+Every cost is CPU time of this process (``time.process_time``), as ``bench_layout.py``: it
+used to be wall time, which on the shared machine includes the time the ``nice``d process
+waited for a core (its CPU pressure stall, /proc/pressure/cpu, runs at 75-85 %), and read
+0.15-0.43 s a step for both cases alike in some runs, 0.4-1 ms in others. The wall time is
+shown beside it (``wall/CPU``: 1 on an idle machine). Not a test: read the ratios of one run.
 """
 
 from __future__ import annotations
