@@ -9,7 +9,9 @@ tension command taken at the sim time it applies from), ``tether_shape`` (nav_ms
 ``top_force`` (geometry_msgs/Vector3Stamped, force on the platform [N]), and ``/clock`` (when
 ``publish_clock``) and ``/diagnostics``. Subscribes ``tension_command`` (std_msgs/Float64 [N];
 refused in ``top_boundary: motion``, where the top tension is a result) and, with
-``motion_source: topic``, ``platform_motion`` (geometry_msgs/PoseStamped). Services ``reset``
+``motion_source: topic``, ``platform_motion`` (geometry_msgs/PoseStamped: surge, sway, heave
+and the tilt of the connector's axis; sway and roll on a tendon built in 3-D at start-up,
+``motion_out_of_plane``). Services ``reset``
 (std_srvs/Trigger) and ``pause`` (std_srvs/SetBool). The names are those of
 :mod:`tlp_tether_sim.interface`.
 
