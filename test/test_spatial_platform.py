@@ -4,11 +4,14 @@ coupled step."""
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 import pytest
 
 from tlp_tether_sim.cli import main
-from tlp_tether_sim.model.coupled_platform import PLATFORM_COLUMNS, PLATFORM_DOFS
+from tlp_tether_sim.model.coupled_platform import (PLATFORM_COLUMNS, PLATFORM_DOFS,
+                                                    platform_modes, static_tensions)
 from tlp_tether_sim.model.hull import Hull
 from tlp_tether_sim.model.layout import Layout
 from tlp_tether_sim.model.rigid_motion import FIRST_ORDER, SECOND_ORDER
@@ -71,6 +74,32 @@ def test_free_decay_at_the_period_of_the_linear_modes(dof, offset, steps):
         assert np.abs(motion - surge).max() <= 1e-9 * offset
 
 
+@pytest.mark.parametrize("dof, offset, steps", [("yaw", 1e-3, 2500), ("heave", 0.01, 1000)])
+def test_free_decay_of_the_layout_as_published_rings_at_the_static_tension_period(dof, offset,
+                                                                                  steps):
+    # the benchmark's own tendons (MAP's 3.833 MN, not pretensioned to the hull): the hull
+    # settles 8 mm up where they carry 3.914 MN each, and rings at the periods linearised
+    # about those tensions (platform_modes(pretension='static')), 0.5 %; about the nominal
+    # tension the yaw period is 1.1 % long (measured: static -0.004 %, nominal -1.06 % in yaw;
+    # heave, EA/L, +0.025 % either way)
+    layout = Layout.load(BENCHMARK, CALM)
+    hull = Hull.load(layout.hull)
+    tendons = TendonSet(layout)
+    settled = np.array([s.tension for s in tendons.steppers])
+    assert static_tensions(hull, layout) == pytest.approx(settled, rel=1e-9)
+    assert settled / layout.base.tension - 1.0 == pytest.approx(0.0211, abs=5e-4)
+    tendons.displace_platform(**{dof: offset})
+    result = tendons.advance(steps)
+    j = PLATFORM_DOFS.index(dof)
+    motion = result.platform[:, PLATFORM_COLUMNS.index(dof)] - tendons.coupled.static_position[j]
+    period = mean_period(result.platform[:, 0], motion)[0]
+    static = platform_modes(hull, layout, pretension="static").periods[j]
+    assert period == pytest.approx(static, rel=0.005)
+    nominal = platform_modes(hull, layout).periods[j]
+    if dof == "yaw":  # the nominal tension's prediction misses it
+        assert abs(period / nominal - 1.0) > 0.01
+
+
 #: Heading 45 deg: the mirror in the line y = x maps the sea, the hull and the layout onto
 #: themselves, the bow tendons onto the port ones, the stern onto the starboard, surge onto
 #: sway and pitch onto minus roll. With the connectors' first-order kinematics only rounding
@@ -110,6 +139,59 @@ def test_heading_45_loads_the_tendons_symmetric_about_it_alike(oblique_run):
     # the up-wave and down-wave tendons, not mirror images, differ (by 2 % here)
     assert abs(np.std(t["stern_1"].tension[1000:]) / np.std(t["bow_1"].tension[1000:])
                - 1.0) > 0.01
+
+
+#: Rotating the layout and the sea together, connectors' first-order kinematics: only rounding
+#: differs (the phases k (x cos b + y sin b) and every projection summed in another order).
+#: Measured on the run below: 1.9e-11 on the tensions' std, 4.7e-11 on the tips' transverse
+#: resultant, 1.4e-8 on the max of the tops' horizontal force (a resultant about 1 % of the
+#: tension: the rounding of the tension, T x slope, amplified a hundred times).
+ROTATED = 1e-7
+#: With the second-order kinematics (the default) the fixed-axis roll-pitch-yaw angles break
+#: it at second order, as for the mirror above: Rz(a) Rz(psi) Ry(theta) Rx(phi) Rz(-a) is not
+#: Rz(psi) Ry(theta') Rx(phi') with the turned (phi', theta'), the two differing by products
+#: like roll x pitch. Measured 1.5e-5 on the tensions' std, 1.8e-4 on the max of the tops'
+#: horizontal force, 2.0e-4 on the max of the tips' transverse resultant.
+SECOND_ORDER_ROTATED = 1e-3
+
+
+def turned(angle: float, changes: dict) -> Layout:
+    """The benchmark layout with every tendon (anchor and fairlead: each anchor is straight
+    below its fairlead) turned by ``angle`` [deg] about z, and the sea (waves, spreading and
+    current) turned with it."""
+    layout = Layout.load(BENCHMARK, {**changes, "wave_heading": angle, "current_heading": angle})
+    c, s = np.cos(np.radians(angle)), np.sin(np.radians(angle))
+    return dataclasses.replace(layout, tendons=tuple(
+        dataclasses.replace(t, x=c * t.x - s * t.y, y=s * t.x + c * t.y)
+        for t in layout.tendons))
+
+
+@pytest.mark.parametrize("kinematics, tolerance", [(FIRST_ORDER, ROTATED),
+                                                   (SECOND_ORDER, SECOND_ORDER_ROTATED)])
+def test_turning_the_layout_and_the_sea_together_changes_no_tendons_statistics(kinematics,
+                                                                              tolerance):
+    # the benchmark (strip-theory hull: one column on the axis, equal roll and pitch
+    # inertia, so nothing of it depends on the heading) in its Hs 6 m cos-2s sea and 0.5 m/s
+    # current, once as published (heading 0) and once with everything turned 30 deg about
+    # z; 50 s, the statistics after the 20 s build-up. Tendons in 3-D both times
+    changes = {"nodes": 10, "tendon_model": "spatial", "spreading": "cos2s"}
+    runs = [TendonSet(turned(angle, changes), kinematics=kinematics).advance(2500).tendons
+            for angle in (0.0, 30.0)]
+    late = slice(1000, None)
+    for name in runs[0]:
+        a, b = (r[name] for r in runs)
+
+        def signals(r):
+            return {"tension": r.tension,
+                    "tip transverse": np.hypot(r.tip_transverse_displacement,
+                                               r.tip_out_of_plane_displacement),
+                    "top horizontal force": np.hypot(r.top_force_x, r.top_force_y)}
+        sa, sb = signals(a), signals(b)
+        assert np.std(sa["tension"][late]) > 1e5  # the sea loads them [N]
+        for what in sa:
+            for stat in (np.std, np.max):
+                x, y = stat(sa[what][late]), stat(sb[what][late])
+                assert y == pytest.approx(x, rel=tolerance), (name, what, stat.__name__)
 
 
 #: 3-D kernels against the planar ones on one case (as test_spatial.ROUNDING).
