@@ -26,7 +26,7 @@ notes: >-
   platform.
 base: mit_nrel_tlp_tendon
 platform: coupled
-axial_law: tension_only  # a slack tendon carries no force; the run goes on through the snap
+axial_law: linear  # a beam: brief compression carried, sustained compression stops (the base's buckling_guard: averaged)
 hull: mit_nrel_tlp_hull.yaml
 platform_rao: mit_nrel_tlp_benchmark_rao_origin.yaml
 tendons:

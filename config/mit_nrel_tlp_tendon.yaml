@@ -77,6 +77,11 @@
     tip_mass: 0.0                 # kg: MAP and MoorDyn have no point mass at the fairlead
     rotary_inertia: true
     tension_direction: vertical
+    # Unloading: the tube carries a brief compression as a beam (its bending modes respond to
+    # the mean of an axial force that changes faster than they do); the run stops only when
+    # the compression, averaged over the first buckling mode's time scale (19 s here), passes
+    # the Euler load pi^2 EI / L^2 = 931 N: a slack event and its snap are run through
+    buckling_guard: averaged
     # Internal damping of the line, MD BA = 6.0e6 N s on the strain rate: a Kelvin-Voigt time
     # constant BA / EA = 4.0e-3 s, given here as the damping ratio it makes at the first axial
     # mode of the motion-driven tendon (fixed-fixed, 11.85 Hz): 4.0e-3 * 74.447 / 2

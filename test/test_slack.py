@@ -79,7 +79,7 @@ def test_the_linear_law_pushes_back_where_the_tension_only_one_goes_slack():
     p = load_preset("mit_nrel_tlp_tendon", gravity=0.0, significant_wave_height=0.0,
                     current_speed=0.0, structural_damping_ratio=0.0, top_boundary="motion",
                     motion_source="topic", time_step=2e-4, nodes=30, tension=PRETENSION,
-                    ramp_time=0.0)
+                    ramp_time=0.0, buckling_guard="euler")
     rows = np.zeros((100, 8))
     rows[:, 3] = -SPEED * 2e-4 * np.arange(1, 101)
     rows[:, 4] = -SPEED
@@ -197,3 +197,48 @@ def test_the_counter_counts_events_durations_and_the_snap_peak_across_blocks():
     assert r["total_s"] == pytest.approx(0.3 + 0.6 + 0.2)
     assert r["snap_peak_n"] == 30.0 and r["snap_peak_over_static"] == 3.0
     assert SlackCounter(1.0).report()["snap_peak_n"] is None
+
+
+def _storm(duration: float, dt: float) -> dict:
+    """The shipped layout (the benchmark as published) at Hs 15 m, Tp 17 s: its JSON."""
+    import json
+    import subprocess
+    import sys
+
+    r = subprocess.run([sys.executable, "-m", "tlp_tether_sim", "layout", "--duration",
+                        str(duration), "--set", "significant_wave_height=15", "--set",
+                        "peak_period=17", "--set", f"time_step={dt}", "--json"],
+                       capture_output=True, text=True, timeout=1800)
+    assert r.returncode == 0, r.stderr
+    return json.loads(r.stdout)
+
+
+def test_the_shipped_layout_runs_through_its_slack_events_at_hs_15_m():
+    """The beam's law with the averaged guard: stern_1 and bow_1 unload for a fraction of a
+    second (the wave trough over the hull's pitch) and snap back; the run goes on and says so
+    (it stopped at 47.7 s on the Euler guard)."""
+    out = _storm(80.0, 0.02)
+    assert out["completed"] and out["duration_s"] == 80.0
+    stern = out["tendons"]["stern_1"]
+    assert stern["min_tension_n"] < 0.0  # unloaded: a brief compression the beam carries
+    slack = stern["slack"]
+    assert slack["events"] >= 1 and 0.0 < slack["longest_s"] < 2.0
+    assert 1.0 < slack["snap_peak_over_static"] < 3.0  # 1.15 measured
+    assert out["tendons"]["port_1"]["slack"]["events"] == 0  # across the sea: no unloading
+
+
+@pytest.mark.slow
+def test_the_shipped_layouts_slack_events_converge_in_the_step_over_600_s():
+    """600 s at dt = 0.02 and 0.01 s: the same events (counts), their durations and snap peaks
+    to 5 % (measured: counts equal, snap peaks 0.01 %, total durations 1.4 %)."""
+    coarse, fine = _storm(600.0, 0.02), _storm(600.0, 0.01)
+    assert coarse["completed"] and fine["completed"]
+    events = 0
+    for name, a in coarse["tendons"].items():
+        s, f = a["slack"], fine["tendons"][name]["slack"]
+        assert s["events"] == f["events"], name
+        events += s["events"]
+        if s["events"]:
+            assert s["snap_peak_n"] == pytest.approx(f["snap_peak_n"], rel=0.05), name
+            assert s["total_s"] == pytest.approx(f["total_s"], rel=0.05), name
+    assert events >= 4

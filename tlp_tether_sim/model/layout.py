@@ -10,8 +10,8 @@ File format (``config/mit_nrel_tlp_benchmark_layout.yaml``)::
     hull: file_hull.yaml        # the rigid platform of ``platform: coupled`` (model/hull.py)
     hydrodynamics: file.npz     # optional: the coupled hull's panel data (model/panel_hull.py)
     second_order_loads: false   # with them: the sum-frequency wave loads too (default false)
-    axial_law: tension_only     # the base's axial_law unless --set gives one (the default:
-                                # a whole platform's tendon may go slack and snap)
+    axial_law: linear           # the base's axial_law unless --set gives one (default linear;
+                                # tension_only: a slack segment carries no force)
     failures:                   # optional (coupled): tendons that break (model/failure.py)
       - {tendon: bow_1, time: 100.0}            # at 100 s
       - {tendon: stern_1, tension: 8.0e6}       # when its top tension first exceeds 8 MN
@@ -63,9 +63,9 @@ MAX_RADIUS = 500.0
 MAX_TENDONS = 64
 _KEYS = {"name", "source", "notes", "base", "platform_rao", "platform", "hull", "tendons",
          "hydrodynamics", "second_order_loads", "failures", "axial_law"}
-#: A layout's ``axial_law`` when its file gives none: a slack tendon is an event of a whole
-#: platform's response (the run goes on through it and reports it, :mod:`.slack`).
-LAYOUT_AXIAL_LAW = "tension_only"
+#: A layout's ``axial_law`` when its file gives none: the beam's (``tension_only`` does not yet
+#: converge in the coupled step when a hanging segment goes slack; README "Slack and snap").
+LAYOUT_AXIAL_LAW = "linear"
 _TENDON_KEYS = {"name", "x", "y", "overrides"}
 
 
