@@ -2,7 +2,8 @@
 
     .venv/bin/python bench/bench_node_cpu.py [--nodes 100] [--seconds 30] [--repeat 3]
         [--layout-tendons 16 --layout-nodes 50 --hs 15 [--layout-base mit_nrel_tlp_tendon]]
-        [--benchmark [--benchmark-hs 3 --tp 8]] [--heading 30 [--spreading cos2s]]
+        [--benchmark [--benchmark-hs 3 --tp 8] [--benchmark-fail bow_1@5]]
+        [--heading 30 [--spreading cos2s]]
 
 The ``tlp_tendon`` preset (its top moved by the platform's RAOs, in a JONSWAP sea with a
 current) runs at the same N beside the force-driven tether. With ``--layout-tendons T`` the
@@ -16,7 +17,9 @@ layout_simulator runs the benchmark as published (``mit_nrel_tlp_benchmark_layou
 at N = ``--layout-nodes``) in a JONSWAP sea of ``--benchmark-hs`` and ``--tp`` (default 3 m, 8 s: a
 stern tendon buckles at 28 s in its own 6 m, 10 s sea at N = 50 on the strip theory), twice: on the
 strip theory and on the panel data with the sum-frequency loads (``hydrodynamics:
-mit_nrel_tlp_hydro.npz``, ``second_order_loads: true``).
+mit_nrel_tlp_hydro.npz``, ``second_order_loads: true``); ``--benchmark-fail NAME@TIME`` adds the
+strip-theory case with that tendon broken at TIME [s] of sim time (the layout node's
+``failures``; TIME within the warm-up, so the window sees the damaged platform).
 
 Each case runs as its own process (as ``ros2 run`` starts it), warms up, and is measured from
 ``/proc/<pid>/stat`` (user + system time) over a window; the cases alternate, so a noisy
@@ -208,6 +211,9 @@ def main() -> None:
                         "data with the sum-frequency loads")
     parser.add_argument("--benchmark-hs", type=float, default=3.0)
     parser.add_argument("--tp", type=float, default=8.0)
+    parser.add_argument("--benchmark-fail", default=None, metavar="NAME@TIME",
+                        help="with --benchmark: also the strip-theory case with NAME broken at "
+                        "TIME [s] (the layout node's failures parameter)")
     parser.add_argument("--pace", action="store_true",
                         help="also each simulator's achieved real-time factor and dropped steps "
                         "from its /diagnostics over the window (needs rclpy here)")
@@ -239,6 +245,10 @@ def main() -> None:
                 "-p", f"nodes:={args.layout_nodes}",
                 "-p", f"significant_wave_height:={args.benchmark_hs}",
                 "-p", f"peak_period:={args.tp}"]
+        if args.benchmark_fail:
+            intact = cases[f"benchmark 8 x N = {args.layout_nodes}, strip theory"]
+            cases[f"benchmark, strip theory, {args.benchmark_fail}"] = intact + [
+                "-p", f"failures:={args.benchmark_fail}"]
     sea = [] if args.heading is None else ["-p", f"wave_heading:={args.heading}",
                                            "-p", f"current_heading:={args.heading}"]
     if args.spreading is not None:
