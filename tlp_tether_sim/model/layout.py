@@ -10,8 +10,8 @@ File format (``config/mit_nrel_tlp_benchmark_layout.yaml``)::
     hull: file_hull.yaml        # the rigid platform of ``platform: coupled`` (model/hull.py)
     hydrodynamics: file.npz     # optional: the coupled hull's panel data (model/panel_hull.py)
     second_order_loads: false   # with them: the sum-frequency wave loads too (default false)
-    axial_law: linear           # the base's axial_law unless --set gives one (default linear;
-                                # tension_only: a slack segment carries no force)
+    axial_law: linear           # optional: the base's axial_law unless --set gives one
+                                # (tension_only: a slack segment carries no force)
     failures:                   # optional (coupled): tendons that break (model/failure.py)
       - {tendon: bow_1, time: 100.0}            # at 100 s
       - {tendon: stern_1, tension: 8.0e6}       # when its top tension first exceeds 8 MN
@@ -63,9 +63,6 @@ MAX_RADIUS = 500.0
 MAX_TENDONS = 64
 _KEYS = {"name", "source", "notes", "base", "platform_rao", "platform", "hull", "tendons",
          "hydrodynamics", "second_order_loads", "failures", "axial_law"}
-#: A layout's ``axial_law`` when its file gives none: the beam's (``tension_only`` does not yet
-#: converge in the coupled step when a hanging segment goes slack; README "Slack and snap").
-LAYOUT_AXIAL_LAW = "linear"
 _TENDON_KEYS = {"name", "x", "y", "overrides"}
 
 
@@ -131,11 +128,12 @@ class Layout:
             if not isinstance(value, str):
                 raise ParameterError(f"{where}: '{key}' must be text (a name or a file)")
         base_changes = dict(changes or {})
-        law = data.get("axial_law", LAYOUT_AXIAL_LAW)
-        if law not in SPEC_BY_NAME["axial_law"].choices:
-            raise ParameterError(f"{where}: axial_law = {law!r}; allowed: "
-                                 + ", ".join(SPEC_BY_NAME["axial_law"].choices))
-        base_changes.setdefault("axial_law", law)
+        if "axial_law" in data:  # else the base's own (tension_only does not yet converge in
+            law = data["axial_law"]  # the coupled step at a hanging slack segment: README)
+            if law not in SPEC_BY_NAME["axial_law"].choices:
+                raise ParameterError(f"{where}: axial_law = {law!r}; allowed: "
+                                     + ", ".join(SPEC_BY_NAME["axial_law"].choices))
+            base_changes.setdefault("axial_law", law)
         folder = path.parent  # the files a layout names are relative to it
         if data.get("platform_rao"):
             base_changes.setdefault("rao_file",
