@@ -7,7 +7,9 @@ import numpy as np
 import pytest
 from scipy.linalg import eigh
 
+from tlp_tether_sim.assess import layout_storm
 from tlp_tether_sim.cli import main
+from tlp_tether_sim.layout_run import run_layout
 from tlp_tether_sim.model import ParameterError
 from tlp_tether_sim.model.damaged import damaged_condition, failure_report
 from tlp_tether_sim.model.failure import RELEASE_TIME, Failure, parse_failure, read_failures
@@ -220,3 +222,58 @@ def test_modes_without_gives_the_damaged_condition(capsys):
     assert d["periods_s"] == pytest.approx(out["platform_periods_s"], rel=1e-9)
     assert d["periods_s"]["pitch"] > d["intact_periods_s"]["pitch"]  # less pitch stiffness
     assert math.isclose(d["remaining_vertical_pull_n"], d["net_buoyancy_n"], abs_tol=1.0)
+
+
+def _storm(out, *extra: str) -> dict:
+    """``assess storm --layout`` of the benchmark: three short storms in this process."""
+    assert main(["assess", "storm", "--layout", BENCHMARK, "--duration", "6", "--seeds", "3",
+                 "--workers", "1", "--out", str(out), *extra]) == 0
+    return json.loads((out / "storm.json").read_text())
+
+
+def test_assess_storm_without_gives_the_damaged_condition_extremes(tmp_path, capsys):
+    damaged = _storm(tmp_path / "damaged", "--without", "bow_1")
+    intact = layout_storm(BENCHMARK, changes={}, duration=6.0, seeds=3, percentile=0.9,
+                          workers=1)  # the same storms on the intact layout
+    names = Layout.load(BENCHMARK).names
+    assert [t["name"] for t in intact["tendons"]] == list(names)
+    assert [t["name"] for t in damaged["tendons"]] == [n for n in names if n != "bow_1"]
+    # the damaged condition is checked as one (API RP 2T: one tendon removed)
+    assert (damaged["design_condition"], intact["design_condition"]) == ("damaged", "storm")
+    assert damaged["without"] == ["bow_1"] and "damaged" not in intact
+    # each sample is the extreme of that seed's run, made here on its own
+    run = run_layout(Layout.load(BENCHMARK, {"wave_seed": 2, "design_condition": "damaged"})
+                     .without("bow_1"), 6.0)
+    rows = np.vstack([b.tendons["bow_2"] for b in run.blocks])
+    bow2 = {t["name"]: t for t in damaged["tendons"]}["bow_2"]
+    assert bow2["max_effective_tension"]["samples"][1] == rows[:, COLUMN[
+        "max_effective_tension"]].max()
+    assert bow2["max_utilisation"]["samples"][1] == rows[:, COLUMN["utilisation"]].max()
+    # bow_2 carries most of bow_1's share: above its intact extremes in every storm, and it
+    # governs the damaged platform's tension
+    intact_bow2 = {t["name"]: t for t in intact["tendons"]}["bow_2"]
+    rise = (damaged["damaged"]["static_tension_n"]["bow_2"]
+            - damaged["damaged"]["intact_static_tension_n"]["bow_2"])
+    assert rise > 0.3e6
+    for a, b in zip(bow2["max_effective_tension"]["samples"],
+                    intact_bow2["max_effective_tension"]["samples"]):
+        assert a - b > 0.5 * rise
+    assert damaged["governing_tendon"]["max_effective_tension"] == "bow_2"
+    assert damaged["platform"]["max_horizontal_offset"]["mpm"] > 0.0
+    text = (tmp_path / "damaged" / "storm.md").read_text()
+    assert "damaged, without bow_1" in text and "Damaged statics without bow_1" in text
+
+
+@pytest.mark.parametrize("extra, message", [
+    (["--without", "bow_1"], "--without bow_1: needs --layout"),
+    (["--layout", BENCHMARK, "--without", "bow_9"], "tendon(s) 'bow_9' not in layout"),
+    (["--layout", BENCHMARK, "--config", "config/tether.yaml"], "give one"),
+])
+def test_assess_storm_refuses_a_damaged_condition_it_cannot_run(tmp_path, capsys, extra,
+                                                                message):
+    out = tmp_path / "storm"
+    assert main(["assess", "storm", "--duration", "5", "--seeds", "3", "--out", str(out),
+                 *extra]) == 2
+    err = capsys.readouterr().err
+    assert message in err and len(err.strip().splitlines()) == 1
+    assert not out.exists()  # refused before anything was written

@@ -8,6 +8,11 @@ the chosen percentile is its quantile. The fit's goodness is shown by the Kolmog
 statistic (its p-value is optimistic, because the parameters come from the same data) and by
 the correlation coefficient of the Gumbel probability plot (``scipy.stats.probplot``).
 
+``assess storm --layout FILE [--without NAME]``: the storms run on the whole layout, every
+tendon's extremes (and the platform's offset, set-down and tilt) fitted the same way, the
+governing tendon of each quantity named; ``--without`` removes tendons (the damaged
+condition: the code check's ``design_condition`` ``damaged``, the damaged statics beside).
+
 ``python -m tlp_tether_sim assess fatigue --scatter FILE``: every sea state of a scatter
 diagram is run (a JONSWAP sea of its Hs and Tp, DNV-RP-C205 3.5.5, with the file's
 ``peak_enhancement``; a state without Tp is the Pierson-Moskowitz sea of its Hs), rainflow and
@@ -107,15 +112,121 @@ def storm(*, preset: str, config: str | None, changes: dict[str, Any], duration:
     return out
 
 
-def plot_storm(result: dict[str, Any], path: Path) -> Path:
-    """Gumbel probability plots of the per-seed extremes with the fitted line (PNG)."""
+def storm_layout(layout_path: str, changes: dict[str, Any], without: tuple[str, ...] = ()
+                 ) -> tuple["Layout", "Layout", dict[str, Any]]:
+    """The intact layout of a storm assessment, the one that runs (``without`` its lost
+    tendons: refused unless the platform is coupled and the names are its tendons'), and the
+    changes of its base (``design_condition`` ``damaged`` with ``without``, unless given)."""
+    from .model.layout import Layout
+
+    if without and "design_condition" not in changes:
+        changes = {**changes, "design_condition": "damaged"}
+    intact = Layout.load(layout_path, changes)
+    if without and not intact.coupled:
+        raise ParameterError(f"--without {', '.join(without)}: layout {layout_path!r} has a "
+                             f"{intact.platform} platform; the damaged condition needs a "
+                             "coupled one (platform: coupled, a hull)")
+    return intact, (intact.without(*without) if without else intact), changes
+
+
+def layout_storm(layout_path: str, *, changes: dict[str, Any], without: tuple[str, ...] = (),
+                 duration: float, seeds: int, percentile: float, workers: int | None = None,
+                 dask_address: str | None = None, progress: bool = False) -> dict[str, Any]:
+    """Storm extremes of every tendon of a layout and of its platform: ``seeds`` storms on
+    the whole layout of ``layout_path`` (:func:`~.sweep.run_layout_task`), the per-seed
+    extremes of each tendon (:data:`~.sweep.TENDON_EXTREMES`) and of a coupled platform
+    (:data:`~.sweep.PLATFORM_EXTREMES`) fitted as :func:`storm`'s.
+
+    ``without`` (tendon names) is the damaged condition of API RP 2T and DNV-OS-C105: the
+    storm on the platform held by the tendons left (a coupled layout only), with the code
+    check's ``design_condition`` ``damaged`` unless ``changes`` give one, and the damaged
+    statics (:func:`~.model.damaged.damaged_condition`) beside the extremes.
+
+    Returns
+    -------
+    dict
+        ``duration_s``, ``seeds``, ``percentile``, ``layout``, ``layout_name``, ``without``,
+        ``design_condition``, ``quantities`` (metric -> unit, tail, label), ``tendons`` (per
+        tendon ``name``, ``x_m``, ``y_m``, ``slack_events`` over all seeds and per metric
+        :func:`gumbel_fit`'s values), ``governing_tendon`` (metric -> name: the largest MPM
+        of a maximum, the least of a minimum), ``platform`` (metric -> unit, tail, label and
+        the fit; None for a prescribed platform) and with ``without`` ``damaged``
+        (:meth:`~.model.damaged.DamagedCondition.to_dict`).
+    """
+    from .sweep import PLATFORM_EXTREMES, TENDON_EXTREMES
+
+    check_run_count(seeds)
+    without = tuple(without)
+    intact, layout, changes = storm_layout(layout_path, changes, without)
+    tasks = [make_task(preset="", layout=str(layout_path), duration=duration, seed=seed,
+                       changes=changes, label="storm", without=without)
+             for seed in range(1, seeds + 1)]
+    check_tasks(tasks, workers=workers)
+    results = run_tasks(tasks, workers=workers, dask_address=dask_address, progress=progress,
+                        desc="storm")
+    failed = [r for r in results if r["status"] != "ok"]
+    if failed:
+        raise SimulationError(f"{len(failed)} of {seeds} storms diverged; seed "
+                              f"{failed[0]['seed']}: {failed[0]['status']}")
+    tendons = []
+    for t in layout.tendons:
+        row: dict[str, Any] = {"name": t.name, "x_m": t.x, "y_m": t.y, "slack_events": sum(
+            r["slack_events"][t.name] for r in results)}
+        for metric, (_, tail, _, _) in TENDON_EXTREMES.items():
+            row[metric] = gumbel_fit(np.array([r["tendon_extremes"][t.name][metric]
+                                               for r in results]),
+                                     tail=tail, percentile=percentile)
+        tendons.append(row)
+    governing = {metric: (max if tail == "max" else min)(
+        tendons, key=lambda r, m=metric: r[m]["mpm"])["name"]
+        for metric, (_, tail, _, _) in TENDON_EXTREMES.items()}
+    platform = None
+    if results[0]["platform_extremes"] is not None:
+        platform = {metric: {"unit": unit, "tail": tail, "label": label, **gumbel_fit(
+            np.array([r["platform_extremes"][metric] for r in results]), tail=tail,
+            percentile=percentile)} for metric, (tail, unit, label) in PLATFORM_EXTREMES.items()}
+    out: dict[str, Any] = {
+        "duration_s": duration, "seeds": seeds, "percentile": percentile,
+        "layout": str(layout_path), "layout_name": layout.name, "without": list(without),
+        "design_condition": layout.base.design_condition,
+        "quantities": {metric: {"unit": unit, "tail": tail, "label": label}
+                       for metric, (_, tail, unit, label) in TENDON_EXTREMES.items()},
+        "tendons": tendons, "governing_tendon": governing, "platform": platform}
+    if without:
+        from .model.damaged import damaged_condition
+
+        out["damaged"] = damaged_condition(intact, without).to_dict()
+    return out
+
+
+def layout_storm_plots(result: dict[str, Any]) -> dict[str, dict[str, Any]]:
+    """:func:`layout_storm`'s fits to draw: each tendon quantity of its governing tendon,
+    then the platform's (as :func:`storm`'s ``quantities``)."""
+    out = {}
+    for metric, q in result["quantities"].items():
+        name = result["governing_tendon"][metric]
+        row = next(t for t in result["tendons"] if t["name"] == name)
+        out[metric] = {**q, **row[metric], "label": f"{q['label']}, {name}"}
+    for metric, q in (result["platform"] or {}).items():
+        out[f"platform_{metric}"] = q
+    return out
+
+
+def plot_storm(result: dict[str, Any], path: Path,
+               quantities: dict[str, dict[str, Any]] | None = None) -> Path:
+    """Gumbel probability plots of the per-seed extremes with the fitted line (PNG), of
+    ``quantities`` (None: ``result["quantities"]``), two to a row."""
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    fig, axes = plt.subplots(2, 2, figsize=(10, 8))
-    for ax, (metric, q) in zip(axes.ravel(), result["quantities"].items()):
+    quantities = result["quantities"] if quantities is None else quantities
+    rows = (len(quantities) + 1) // 2
+    fig, axes = plt.subplots(rows, 2, figsize=(10, 4 * rows), squeeze=False)
+    for ax in axes.ravel()[len(quantities):]:
+        ax.set_visible(False)
+    for ax, (metric, q) in zip(axes.ravel(), quantities.items()):
         dist = stats.gumbel_r if q["tail"] == "max" else stats.gumbel_l
         stats.probplot(q["samples"], dist=dist, plot=ax)
         ax.set_title(f"{q['label']} [{q['unit']}]: MPM {q['mpm']:.4g}, r = {q['probplot_r']:.3f}, "

@@ -713,6 +713,11 @@ def _write_assessment(folder: Path, name: str, result: dict[str, Any], params: T
 def cmd_assess_storm(args: argparse.Namespace) -> int:
     from .assess import plot_storm, storm
 
+    if args.layout is not None:
+        return _assess_layout_storm(args)
+    if args.without:
+        raise ParameterError(f"--without {args.without[0]}: needs --layout (a layout file with "
+                             "a hull; a single tendon has no platform to lose it from)")
     params = load_params(args)  # refuses bad values before anything runs
     folder = _assess_out(args, "storm")
     res = storm(preset=args.preset, config=str(args.config) if args.config else None,
@@ -734,6 +739,54 @@ def cmd_assess_storm(args: argparse.Namespace) -> int:
               f" {stress['quantile'] / params.allowable_stress:.3g}. The KS p-value is optimistic "
               "(the parameters are fitted to the same maxima)."]
     _write_assessment(folder, "storm", res, params, lines, png)
+    return 0
+
+
+def _assess_layout_storm(args: argparse.Namespace) -> int:
+    """``assess storm --layout [--without NAME]``: every tendon's storm extremes and the
+    platform's (:func:`~.assess.layout_storm`)."""
+    from .assess import layout_storm, layout_storm_plots, plot_storm, storm_layout
+
+    if args.config is not None:
+        raise ParameterError(f"--config {args.config} and --layout {args.layout}: give one (the "
+                             "layout names its tendons' parameters)")
+    without = tuple(args.without or ())
+    layout = storm_layout(args.layout, _model_changes(args), without)[1]  # refusals first
+    folder = _assess_out(args, "storm")
+    res = layout_storm(args.layout, changes=_model_changes(args), without=without,
+                       duration=args.duration, seeds=args.seeds, percentile=args.percentile,
+                       workers=args.workers, dask_address=args.dask,
+                       progress=sys.stderr.isatty())
+    png = plot_storm(res, folder / "storm_probability.png", layout_storm_plots(res))
+    condition = (f"damaged, without {', '.join(without)}" if without else "intact")
+    p = args.percentile * 100
+    lines = [f"# Storm extremes of {res['layout_name']} ({condition}): {args.seeds} seeds of "
+             f"{args.duration:g} s, Gumbel fits (MPM, P{p:g})", "",
+             "| tendon | x [m] | y [m] | max total stress [MPa] | max utilisation | "
+             "max effective tension [MN] | min effective tension [MN] | max tip offset [m] | "
+             "slack events |", "| --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
+    scale = {"Pa": 1e-6, "N": 1e-6}
+    for t in res["tendons"]:
+        cells = [f"{t[m]['mpm'] * scale.get(q['unit'], 1.0):.4g}, "
+                 f"{t[m]['quantile'] * scale.get(q['unit'], 1.0):.4g}"
+                 for m, q in res["quantities"].items()]
+        lines.append(f"| {t['name']} | {t['x_m']:g} | {t['y_m']:g} | " + " | ".join(cells)
+                     + f" | {t['slack_events']} |")
+    lines += ["", "Governing tendon (design condition " + res["design_condition"] + "): "
+              + "; ".join(f"{q['label']} {res['governing_tendon'][m]}"
+                          for m, q in res["quantities"].items()) + "."]
+    if res["platform"] is not None:
+        lines += ["", "Platform: " + "; ".join(
+            f"{q['label']} MPM {q['mpm']:.4g} {q['unit']}, P{p:g} {q['quantile']:.4g}"
+            for q in res["platform"].values()) + "."]
+    if without:
+        d = res["damaged"]
+        lines += ["", f"Damaged statics without {', '.join(without)}: static offset "
+                  + ", ".join(f"{k} {v:.4g}" for k, v in d["static_offset"].items())
+                  + " (m, rad); periods " + ", ".join(f"{k} {v:.4g}" for k, v in
+                                                     d["periods_s"].items()) + " s."]
+    lines += ["", "The KS p-value is optimistic (the parameters are fitted to the same maxima)."]
+    _write_assessment(folder, "storm", res, layout.base, lines, png)
     return 0
 
 
@@ -996,6 +1049,13 @@ def build_parser() -> argparse.ArgumentParser:
     assess = p.add_subparsers(dest="assessment", required=True)
     p = assess.add_parser("storm", help="Gumbel fit of per-seed storm extremes")
     _add_model_options(p)
+    p.add_argument("--layout", metavar="LAYOUT",
+                   help="a layout file (a path or a file in config/): the storms on the whole "
+                   "layout, every tendon's extremes and the platform's; --set and --nodes "
+                   "change its base, --config and --preset are not used")
+    p.add_argument("--without", action="append", metavar="NAME",
+                   help="with --layout (coupled): the damaged condition, the tendon NAME "
+                   "removed (repeatable); design_condition damaged unless --set gives one")
     p.add_argument("--duration", type=POSITIVE, default=10800.0,
                    help="simulated seconds per storm (default 10800 = 3 h)")
     p.add_argument("--seeds", type=_number(int, low=3), default=10, help="storms (>= 3)")

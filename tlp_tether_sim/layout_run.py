@@ -57,6 +57,16 @@ class LayoutRun:
         return {name: counter.result()[0] for name, counter in self.fatigue.items()}
 
 
+def layout_run_bytes(layout: Layout, duration: float) -> int:
+    """Peak memory of :func:`run_layout` [bytes]: the tendons' steppers and the records,
+    kept whole until written (and joined: twice)."""
+    steps = int(round(duration / layout.base.time_step))
+    columns = (len(layout.tendons) * len(RECORD_COLUMNS) + len(SUMMARY_COLUMNS)
+               + len(PLATFORM_COLUMNS))
+    return (sum(stepper_bytes(t.params) for t in layout.tendons)
+            + 2 * record_bytes(steps, columns))
+
+
 def run_layout(layout: Layout, duration: float, *, block: int = LAYOUT_BLOCK,
                failures: tuple[Failure, ...] | None = None) -> LayoutRun:
     """Run ``layout`` for ``duration`` [s] (rounded to whole steps), counting every tendon's
@@ -75,11 +85,7 @@ def run_layout(layout: Layout, duration: float, *, block: int = LAYOUT_BLOCK,
         The tendons that break and when (None: the layout's own).
     """
     steps = int(round(duration / layout.base.time_step))
-    # the records are kept whole until written (and joined: twice)
-    columns = (len(layout.tendons) * len(RECORD_COLUMNS) + len(SUMMARY_COLUMNS)
-               + len(PLATFORM_COLUMNS))
-    check_memory(sum(stepper_bytes(t.params) for t in layout.tendons)
-                 + 2 * record_bytes(steps, columns),
+    check_memory(layout_run_bytes(layout, duration),
                  f"layout {layout.name!r}: {len(layout.tendons)} tendons over {steps} steps")
     run = LayoutRun(TendonSet(layout, failures=failures),
                     fatigue={t.name: fatigue_counter(t.params) for t in layout.tendons})
@@ -97,4 +103,4 @@ def run_layout(layout: Layout, duration: float, *, block: int = LAYOUT_BLOCK,
     return run
 
 
-__all__ = ["LAYOUT_BLOCK", "LayoutRun", "run_layout"]
+__all__ = ["LAYOUT_BLOCK", "LayoutRun", "layout_run_bytes", "run_layout"]

@@ -56,17 +56,19 @@ def make_task(*, preset: str, duration: float, seed: int, changes: dict[str, Any
               control_period: float = 1.0, fatigue: bool = False,
               config: str | None = None, layout: str | None = None,
               hydrodynamics: str | None = None,
-              second_order: bool | None = None) -> dict[str, Any]:
+              second_order: bool | None = None,
+              without: Sequence[str] = ()) -> dict[str, Any]:
     """One run: ``law`` is e.g. ``{"mode": "harmonic", "amplitude": 1e6, "omega": 6.0}``;
     ``fatigue`` adds the Miner damage at every node (streaming); ``config`` is a parameter
     file used instead of the preset. ``layout`` (a layout file) runs every tendon of it
     instead, ``changes`` on its base, with its ``hydrodynamics`` and ``second_order`` loads
-    replaced where given (:func:`run_layout_task`; ``preset``, ``law`` and ``config`` unused)."""
+    replaced where given and the tendons ``without`` removed (the damaged condition)
+    (:func:`run_layout_task`; ``preset``, ``law`` and ``config`` unused)."""
     return {"preset": preset, "duration": float(duration), "seed": int(seed),
             "changes": dict(changes or {}), "law": dict(law or {}), "label": label,
             "keep_record": keep_record, "control_period": control_period, "fatigue": fatigue,
             "config": config, "layout": layout, "hydrodynamics": hydrodynamics,
-            "second_order": second_order}
+            "second_order": second_order, "without": list(without)}
 
 
 def run_parameters(p: TetherParameters, law_spec: dict[str, Any], changes: dict[str, Any]
@@ -146,19 +148,68 @@ def run_task(task: dict[str, Any]) -> dict[str, Any]:
     return out
 
 
+#: A layout run's extremes of every tendon (:func:`run_layout_task`'s ``tendon_extremes``):
+#: name -> (record column, tail, unit, label); ``max_abs_tip_offset`` is the resultant of
+#: the tip's in-plane and out-of-plane displacements.
+TENDON_EXTREMES = {
+    "max_total_stress": ("max_total_stress", "max", "Pa", "max total stress"),
+    "max_utilisation": ("utilisation", "max", "-", "max utilisation"),
+    "max_effective_tension": ("max_effective_tension", "max", "N", "max effective tension"),
+    "min_effective_tension": ("min_effective_tension", "min", "N", "min effective tension"),
+    "max_abs_tip_offset": ("", "max", "m", "max tip offset"),
+}
+#: A coupled layout run's extremes of the platform (``platform_extremes``): name -> (tail,
+#: unit, label).
+PLATFORM_EXTREMES = {
+    "max_horizontal_offset": ("max", "m", "max horizontal offset, (surge^2 + sway^2)^0.5"),
+    "min_heave": ("min", "m", "min heave"),
+    "max_tilt": ("max", "rad", "max tilt, (roll^2 + pitch^2)^0.5"),
+}
+
+
+def _tendon_extremes(rows: np.ndarray) -> dict[str, float]:
+    """:data:`TENDON_EXTREMES` of one tendon's rows (S, len(RECORD_COLUMNS)); a broken
+    tendon's rows after its release are NaN and left out."""
+    out = {}
+    for name, (column, tail, _, _) in TENDON_EXTREMES.items():
+        if column:
+            values = rows[:, COLUMN[column]]
+        else:
+            values = np.hypot(rows[:, COLUMN["tip_transverse_displacement"]],
+                              rows[:, COLUMN["tip_out_of_plane_displacement"]])
+        out[name] = float(np.nanmax(values) if tail == "max" else np.nanmin(values))
+    return out
+
+
+def _platform_extremes(rows: np.ndarray) -> dict[str, float]:
+    """:data:`PLATFORM_EXTREMES` of the platform's rows (S, len(PLATFORM_COLUMNS))."""
+    from .model.coupled_platform import PLATFORM_COLUMNS
+
+    c = {n: rows[:, i] for i, n in enumerate(PLATFORM_COLUMNS)}
+    return {"max_horizontal_offset": float(np.hypot(c["surge"], c["sway"]).max()),
+            "min_heave": float(c["heave"].min()),
+            "max_tilt": float(np.hypot(c["roll"], c["pitch"]).max())}
+
+
 def run_layout_task(task: dict[str, Any]) -> dict[str, Any]:
     """Run a layout task (:func:`make_task` with ``layout``): every tendon's Miner damage at
-    every section (``damage_per_section``: name -> list), the time counted, and per tendon
-    its largest utilisation and least top tension; ``status`` names a divergence."""
+    every section (``damage_per_section``: name -> list), the time counted, per tendon
+    its largest utilisation and least top tension, its :data:`TENDON_EXTREMES`
+    (``tendon_extremes``: name -> dict) and slack events (``slack_events``: name -> count),
+    and a coupled platform's :data:`PLATFORM_EXTREMES` (``platform_extremes``, else None);
+    ``status`` names a divergence."""
     from .layout_run import run_layout
     from .model.layout import Layout
 
     layout = Layout.load(task["layout"], {**task["changes"], "wave_seed": task["seed"]},
                          hydrodynamics=task.get("hydrodynamics"),
                          second_order_loads=task.get("second_order"))
+    if task.get("without"):
+        layout = layout.without(*task["without"])
     out: dict[str, Any] = {"label": task["label"], "seed": task["seed"], "status": "ok",
                            "layout": task["layout"], "time_step": layout.base.time_step,
-                           "second_order_loads": layout.second_order_loads}
+                           "second_order_loads": layout.second_order_loads,
+                           "without": list(task.get("without", ()))}
     run = run_layout(layout, task["duration"])
     if run.error is not None:
         out["status"] = f"diverged: {run.error}"
@@ -170,6 +221,11 @@ def run_layout_task(task: dict[str, Any]) -> dict[str, Any]:
     out["max_utilisation"] = {n: float(r[:, COLUMN["utilisation"]].max())
                               for n, r in rows.items()}
     out["min_tension"] = {n: float(r[:, COLUMN["tension"]].min()) for n, r in rows.items()}
+    out["tendon_extremes"] = {n: _tendon_extremes(r) for n, r in rows.items()}
+    out["slack_events"] = {n: len(c.events) for n, c in run.slack.items()}
+    out["platform_extremes"] = (
+        _platform_extremes(np.vstack([b.platform for b in run.blocks]))
+        if run.blocks and run.blocks[0].platform is not None else None)
     return out
 
 
@@ -355,8 +411,16 @@ def read_sweep_file(path: str | Path) -> dict[str, Any]:
 
 def task_bytes(task: dict[str, Any]) -> int:
     """Peak memory of :func:`run_task` of ``task`` [bytes]: its stepper, and its records
-    kept whole for the metrics (with their copy when joined, and the spectra)."""
+    kept whole for the metrics (with their copy when joined, and the spectra); a layout
+    task's :func:`~.layout_run.layout_run_bytes`."""
     changes = {**task["changes"], "wave_seed": task["seed"]}
+    if task.get("layout"):
+        from .layout_run import layout_run_bytes
+        from .model.layout import Layout
+
+        layout = Layout.load(task["layout"], changes)
+        return layout_run_bytes(layout.without(*task["without"]) if task.get("without")
+                                else layout, task["duration"])
     p = (load_parameter_file(task["config"], changes) if task.get("config")
          else load_preset(task["preset"], **changes))
     p, _ = run_parameters(p, task["law"], task["changes"])
