@@ -91,6 +91,15 @@ def test_damaged_statics_are_the_linear_prediction_and_balance_the_buoyancy():
     assert d.tensions["bow_2"] > 1.5 * d.intact_tensions["bow_2"]  # its spoke's twin
 
 
+def test_two_tendons_lost_settle_where_the_first_order_stiffness_converges_slowly():
+    """Without bow_1 and stern_1 the hybrid's statics converge linearly (0.36 a step): they
+    settle (13 iterations; 10 were allowed, and the node's damaged statics failed)."""
+    layout = Layout.load("paper_tendon_mit_nrel_hull_layout.yaml", {"nodes": 10})
+    d = damaged_condition(layout, ("bow_1", "stern_1"))
+    assert math.isclose(d.vertical_sum, d.net_buoyancy, abs_tol=2.0)
+    assert d.offset[0] < -0.1  # aft, as without bow_1 alone
+
+
 def test_a_port_tendon_leaves_its_roll_moment_unanswered():
     """Planar tendons: a port tendon's loss moves the platform in heave only, and its roll
     moment T y is reported as not solved."""

@@ -17,6 +17,7 @@ from visualization_msgs.msg import MarkerArray
 
 from tlp_tether_sim import interface as ifc
 from tlp_tether_sim.model import ParameterError
+from tlp_tether_sim.model.damaged import damaged_condition
 from tlp_tether_sim.model.layout import Layout
 from tlp_tether_sim.nodes.layout_simulator import LayoutSimulator
 from tlp_tether_sim.nodes.ros_time import from_msg
@@ -259,6 +260,35 @@ def test_a_tendon_fails_on_its_service_and_at_its_start_up_time():
         assert float(values["tension_at_break_n"]) > 2e6
         bow_2 = {kv.key: kv.value for kv in by["bow_2"].values}
         assert float(bow_2["peak_over_intact_static"]) > 1.2  # its spoke's twin took the load
+
+        def damaged_reported():
+            for _, m in probe.msgs[ifc.DIAGNOSTICS][-3:]:
+                by = {s.hardware_id: s for s in m.status}
+                platform, = (s for s in m.status if s.name.endswith(": platform"))
+                values = {kv.key: kv.value for kv in platform.values}
+                if values.get("damaged_statics") == "without bow_1, stern_1":
+                    return by, values
+            return None
+
+        # the damaged statics follow, computed beside the paced steps: those of the layout
+        # without both, computed here on their own (paused meanwhile: the diagnostics go on)
+        assert call(ex, probe, SetBool, "pause", SetBool.Request(data=True)).success
+        assert spin_until(ex, lambda: damaged_reported() is not None, 120)
+        assert call(ex, probe, SetBool, "pause", SetBool.Request(data=False)).success
+        by, platform = damaged_reported()
+        expected = damaged_condition(node.layout, ("bow_1", "stern_1"),
+                                     node.tendons.coupled.kinematics)
+        assert float(platform["damaged_static_offset_surge_m"]) == pytest.approx(
+            expected.offset[0], rel=1e-5)
+        assert float(platform["damaged_static_offset_pitch_deg"]) == pytest.approx(
+            math.degrees(expected.offset[4]), rel=1e-5)
+        assert float(platform["damaged_heave_period_s"]) == pytest.approx(
+            expected.periods[2], rel=1e-3)
+        bow_2 = {kv.key: kv.value for kv in by["bow_2"].values}
+        assert float(bow_2["damaged_static_tension_n"]) == pytest.approx(
+            expected.tensions["bow_2"], rel=1e-5)
+        assert float(bow_2["peak_over_damaged_static"]) == pytest.approx(
+            float(bow_2["peak_tension_since_break_n"]) / expected.tensions["bow_2"], rel=1e-3)
         # the broken tendon publishes its released tension (zero), never a NaN
         assert spin_until(ex, lambda: probe.last(ifc.tendon_topic("bow_1", ifc.TENSION)).data
                           == 0.0, 30)

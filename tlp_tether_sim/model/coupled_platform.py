@@ -1118,13 +1118,17 @@ class CoupledPlatform:
         return k
 
     @single_blas
-    def settle(self, steppers, tolerance: float = 1.0, iterations: int = 10) -> None:
+    def settle(self, steppers, tolerance: float = 1.0, iterations: int = 40) -> None:
         """The coupled static equilibrium in the current: the platform at rest where the
         hull's loads balance the tendons' static forces, each tendon in its static shape
         under its connector (:meth:`.Stepper.relax`), by Newton on the platform's position
         with the first-order stiffness of :meth:`static_offset`.
 
         ``tolerance`` [N] bounds the force left on the platform (moment: per metre of lever).
+        The first-order stiffness makes the convergence linear where the tendons' static
+        forces are far from it: the hybrid layout without bow_1 and stern_1 at N = 10 leaves
+        a force 0.36 times the last each iteration and settles in 13 (``iterations`` 40; the
+        shipped layouts, intact or without any one tendon, at their own N in 5 to 9).
         """
         tops = [np.array([s.neutral_top[1], s.unit.tether.top_w0]) for s in steppers]
         xi = self.static_offset(tops)

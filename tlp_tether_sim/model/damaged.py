@@ -12,11 +12,17 @@
 * **Periods**: the damaged layout's six (:func:`.coupled_platform.platform_modes`).
 * **A run's transient** (:func:`failure_report`): the break, and every remaining tendon's peak
   top tension after it against its damaged static tension.
+* **While a run goes on** (:class:`DamagedInBackground`): the damaged condition of the tendons
+  broken so far, computed in a worker thread (about 1 CPU s for the benchmark: two settled
+  sets and their periods), so a paced run keeps its steps meanwhile.
 """
 
 from __future__ import annotations
 
 import math
+import os
+import threading
+from concurrent.futures import Future, ThreadPoolExecutor
 from dataclasses import dataclass, replace
 from typing import Any
 
@@ -163,4 +169,64 @@ def failure_report(tendons: TendonSet, records: dict[str, np.ndarray],
     return out
 
 
-__all__ = ["DamagedCondition", "damaged_condition", "failure_report"]
+class DamagedInBackground:
+    """The damaged condition of a coupled ``layout`` for the tendons broken so far, computed
+    in one worker thread of its own (niced where the system allows), asked for again when
+    more tendons break and forgotten by :meth:`clear`.
+
+    Parameters
+    ----------
+    layout : Layout
+        The intact coupled layout.
+    kinematics : int, optional
+        The connectors' kinematics (:class:`~.TendonSet`'s).
+    """
+
+    def __init__(self, layout: Layout, kinematics: int | None = None) -> None:
+        self.layout, self.kinematics = layout, kinematics
+        self.lost: tuple[str, ...] = ()
+        self._future: Future | None = None
+        self._pool: ThreadPoolExecutor | None = None
+
+    def ask(self, lost: tuple[str, ...]) -> None:
+        """Compute the damaged condition without ``lost`` unless it is the one asked last."""
+        if lost == self.lost:
+            return
+        self.lost = lost
+        if self._pool is None:  # started at the first break: an intact run has no thread
+            self._pool = ThreadPoolExecutor(1, thread_name_prefix="damaged",
+                                            initializer=_nice_thread)
+        self._future = self._pool.submit(damaged_condition, self.layout, lost, self.kinematics)
+
+    def result(self) -> DamagedCondition | Exception | None:
+        """The condition of :attr:`lost` when computed, the error that stopped it, or None
+        (nothing asked, or not done yet)."""
+        future = self._future
+        if future is None or not future.done():
+            return None
+        err = future.exception()
+        return future.result() if err is None else err
+
+    def clear(self) -> None:
+        """Forget the condition (the run starts again intact); a computation under way
+        finishes unread."""
+        self.lost, self._future = (), None
+
+    def close(self) -> None:
+        """Stop the worker thread once its computation (if any) is done."""
+        if self._pool is not None:
+            self._pool.shutdown(wait=False, cancel_futures=True)
+            self._pool = None
+
+
+def _nice_thread() -> None:
+    """Lower the worker thread's priority (Linux: per thread), so that on busy cores the
+    paced thread goes first."""
+    try:
+        tid = threading.get_native_id()
+        os.setpriority(os.PRIO_PROCESS, tid, min(os.getpriority(os.PRIO_PROCESS, tid) + 10, 19))
+    except (AttributeError, OSError):  # not Linux, or not allowed: the default priority
+        pass
+
+
+__all__ = ["DamagedCondition", "DamagedInBackground", "damaged_condition", "failure_report"]

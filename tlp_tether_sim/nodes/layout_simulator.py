@@ -29,8 +29,12 @@ or above a tension (the layout file's ``failures`` and the start-up ``failures``
 (std_srvs/Trigger) is called: from then on it publishes only its released ``tension`` (and on
 ``values``) and ``top_force`` (zero once released), ``/diagnostics`` has it ERROR ("broken")
 with the break's time and tension, and every remaining tendon's peak top tension since the
-break (and its ratio to its intact static tension); ``reset`` restores it and arms the
-failures again. Subscribes ``tendon_<name>/tension_command`` (std_msgs/Float64 [N]): in
+break (and its ratio to its intact static tension); the damaged statics (the platform's static
+offset and six periods without the broken tendons, each remaining tendon's damaged static
+tension and its peak over it: :mod:`tlp_tether_sim.model.damaged`) follow on ``/diagnostics``
+once computed, in a worker thread beside the paced steps (``damaged_statics``: computing, then
+``without NAME``); ``reset`` restores it and arms the failures again. Subscribes
+``tendon_<name>/tension_command`` (std_msgs/Float64 [N]): in
 ``top_boundary: force`` each through its own
 :class:`~tlp_tether_sim.control.guard.TensionGuard` and refused outside that tendon's
 [tension_min, tension_max]; in ``motion`` refused with a throttled warning (the top tension is
@@ -67,6 +71,7 @@ from ..analysis.fatigue import DamageRate
 from ..control.guard import TensionGuard
 from ..model import ParameterError, SimulationError, TetherParameters
 from ..model.coupled_platform import PLATFORM_DOFS
+from ..model.damaged import DamagedInBackground
 from ..model.failure import check_failures, parse_failure
 from ..model.hull import Hull
 from ..model.layout import PLATFORMS, SHARED, Layout
@@ -167,6 +172,9 @@ class LayoutSimulator(PacedNode):
         self.top = self.tendons.top
         self.motion = self.top.prescribed
         self.failure = ""          # the divergence that stopped the run
+        # the damaged statics of the tendons broken, computed beside the paced steps
+        self._damaged = (DamagedInBackground(self.layout, self.tendons.coupled.kinematics)
+                         if self.tendons.coupled is not None else None)
         self._new_guards()
         self._new_fatigue()
 
@@ -281,6 +289,7 @@ class LayoutSimulator(PacedNode):
         broken = ts.broken
         if broken:  # the remaining tendons' peaks since the first break
             self._since_break = min(when for when, _ in broken.values())
+            self._damaged.ask(tuple(broken))
         feed_slack(self._slack, {n: r for n, r in block.tendons.items() if n not in broken})
         for name, rec in block.tendons.items():
             if self._since_break < math.inf:
@@ -438,6 +447,7 @@ class LayoutSimulator(PacedNode):
         prefix = self.get_fully_qualified_name()
         statuses = []
         broken = self.tendons.broken
+        damaged = self._damaged.result() if broken else None
         for t, s in zip(self.layout.tendons, self.tendons.steppers):
             w, r = worst[t.name], self._run[t.name]
             st = DiagnosticStatus(name=f"{prefix}: tendon {t.name}", hardware_id=t.name)
@@ -480,6 +490,7 @@ class LayoutSimulator(PacedNode):
                     "peak_tension_since_break_n": f"{self._peaks[t.name]:.6g}",
                     "peak_over_intact_static":
                         f"{self._peaks[t.name] / self._static[t.name]:.4g}"}),
+                **self._damaged_tendon_values(t.name, damaged),
             }.items()]
             statuses.append(st)
         c = self.tendons.coupled
@@ -494,7 +505,8 @@ class LayoutSimulator(PacedNode):
                 **{f"{d}_deg": f"{math.degrees(v):.6g}" for d, v in zip(dofs[3:], xi[3:])},
                 "static_surge_m": f"{c.static_position[0]:.6g}",
                 "broken": ", ".join(broken) or "none",
-                **{f"{d}_period_s": f"{t:.4g}" for d, t in zip(dofs, c.modes.periods)}}.items()]
+                **{f"{d}_period_s": f"{t:.4g}" for d, t in zip(dofs, c.modes.periods)},
+                **self._damaged_platform_values(damaged)}.items()]
             statuses.append(st)
         st = DiagnosticStatus(name=f"{prefix}: layout simulation", hardware_id=self.layout.name)
         st.level, st.message = self._run_status() or (DiagnosticStatus.OK, "running")
@@ -506,6 +518,32 @@ class LayoutSimulator(PacedNode):
         msg.header.stamp = self.get_clock().now().to_msg()
         self.pub_diag.publish(msg)
         self._level = max(st.level for st in statuses)
+
+    def _damaged_platform_values(self, damaged: Any) -> dict[str, str]:
+        """The platform's damaged statics once a tendon broke (``damaged``:
+        :meth:`.DamagedInBackground.result`): offsets and periods, or how far it got."""
+        if not self.tendons.broken:
+            return {}
+        if damaged is None:
+            return {"damaged_statics": "computing"}
+        if isinstance(damaged, Exception):
+            return {"damaged_statics": f"failed: {damaged}"}
+        dofs, offset = PLATFORM_DOFS, damaged.offset
+        return {"damaged_statics": f"without {', '.join(damaged.lost)}",
+                **{f"damaged_static_offset_{d}_m": f"{v:.6g}"
+                   for d, v in zip(dofs[:3], offset[:3])},
+                **{f"damaged_static_offset_{d}_deg": f"{math.degrees(v):.6g}"
+                   for d, v in zip(dofs[3:], offset[3:])},
+                **{f"damaged_{d}_period_s": f"{t:.4g}" for d, t in zip(dofs, damaged.periods)}}
+
+    def _damaged_tendon_values(self, name: str, damaged: Any) -> dict[str, str]:
+        """A remaining tendon's damaged static tension and its peak since the break over it."""
+        if damaged is None or isinstance(damaged, Exception) or name not in damaged.tensions:
+            return {}
+        static = damaged.tensions[name]
+        peak = ({} if name not in self._peaks else {
+            "peak_over_damaged_static": f"{self._peaks[name] / static:.4g}"})
+        return {"damaged_static_tension_n": f"{static:.6g}", **peak}
 
     # ---- inputs ------------------------------------------------------------------------------
     @locked
@@ -547,6 +585,8 @@ class LayoutSimulator(PacedNode):
 
     def _restart(self) -> str:
         self.tendons.reset()  # on the sea, the hull and the typed lists built at start
+        if self._damaged is not None:
+            self._damaged.clear()
         self._no_break()
         self.failure = ""
         self._new_guards()
@@ -554,6 +594,13 @@ class LayoutSimulator(PacedNode):
         self._run = self._no_extremes()
         self._level = DiagnosticStatus.OK  # a new run: its first ERROR goes out at once
         return f"reset to t = 0 ({len(self.outputs)} tendons)"
+
+
+    def destroy_node(self) -> None:
+        """Stop the pacing thread and the damaged statics' worker, then destroy the node."""
+        if self._damaged is not None:
+            self._damaged.close()
+        super().destroy_node()
 
 
 def main(args: list[str] | None = None) -> int:
