@@ -25,6 +25,7 @@ is noisy; say how loaded it was.
 from __future__ import annotations
 
 import argparse
+import importlib
 import os
 import resource
 import subprocess
@@ -36,6 +37,11 @@ from pathlib import Path
 
 sys.path.insert(0, os.path.dirname(__file__))
 from bench_node_cpu import cpu_seconds, stop  # noqa: E402
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+from tlp_tether_sim.interface import (LAYOUT_TOPICS, TENDONS_SUMMARY, TENSION_COMMAND,  # noqa: E402
+                                      TIP_DISPLACEMENT, TOPIC_BY_NAME)
 
 COMPILE_COST = r"""
 import sys, time
@@ -68,13 +74,21 @@ print(f"{len(rows)} functions; compiling {sum(costs.own.values()):.1f} CPU s of 
       f"{total:.1f} CPU s")
 """
 
-#: (executable, topic it publishes first, message type module, class).
-NODES = (("simulator", "tip_displacement", "geometry_msgs.msg", "Vector3Stamped"),
-         ("layout_simulator", "tendons/summary", "diagnostic_msgs.msg", "DiagnosticStatus"),
-         ("controller", "tension_command", "std_msgs.msg", "Float64"))
+#: (executable, the topic it publishes first): each topic's type is the one the package's
+#: interface gives it (so the probe subscribes what the node publishes).
+NODES = (("simulator", TIP_DISPLACEMENT), ("layout_simulator", TENDONS_SUMMARY),
+         ("controller", TENSION_COMMAND))
 #: CLI commands run whole (short runs: their start-up and little else).
 COMMANDS = (["--help"], ["modes"], ["simulate", "--duration", "1", "--out", "{tmp}/s.csv"],
             ["layout", "--duration", "1", "--out", "{tmp}/layout"])
+
+
+def message_type(topic: str) -> type:
+    """The message class of ``topic`` (a simulator's or the layout simulator's), from its
+    ``package/msg/Type`` in :mod:`tlp_tether_sim.interface`."""
+    kind = {**TOPIC_BY_NAME, **{t.name: t for t in LAYOUT_TOPICS}}[topic].type
+    package, _, name = kind.rpartition("/")
+    return getattr(importlib.import_module(package.replace("/", ".")), name)
 
 
 def node_command(name: str, prefix: Path | None) -> list[str]:
@@ -83,23 +97,27 @@ def node_command(name: str, prefix: Path | None) -> list[str]:
     return [str(prefix / "lib" / "tlp_tether_sim" / name)]
 
 
-def child_env(prefix: Path | None) -> dict:
+def child_env(prefix: Path | None, tree: Path | None = None) -> dict:
+    """The environment of an entry point's process: ``prefix``'s install first on the path,
+    or the source ``tree`` (its package then wins over the venv's editable install)."""
     env = dict(os.environ, ROS_AUTOMATIC_DISCOVERY_RANGE="LOCALHOST")
     if prefix is not None:
         site = next(prefix.glob("lib/python*/site-packages"))
         env["PYTHONPATH"] = os.pathsep.join(filter(None, [str(site), env.get("PYTHONPATH")]))
         env["AMENT_PREFIX_PATH"] = os.pathsep.join(
             filter(None, [str(prefix), env.get("AMENT_PREFIX_PATH")]))
+    elif tree is not None:
+        env["PYTHONPATH"] = str(tree)
     return env
 
 
-def node_start(command: list[str], env: dict, received: threading.Event
-               ) -> tuple[float, float]:
+def node_start(command: list[str], env: dict, received: threading.Event,
+               cwd: Path | None = None) -> tuple[float, float]:
     """(wall seconds to the first message received, the node's CPU seconds then)."""
     received.clear()
     t0 = time.monotonic()
     proc = subprocess.Popen(command, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
-                            env=env)
+                            env=env, cwd=cwd)
     try:
         if not received.wait(300.0):
             return float("nan"), cpu_seconds(proc.pid)
@@ -108,12 +126,13 @@ def node_start(command: list[str], env: dict, received: threading.Event
         stop(proc)
 
 
-def command_run(arguments: list[str], env: dict) -> tuple[float, float]:
+def command_run(arguments: list[str], env: dict, cwd: Path | None = None
+                ) -> tuple[float, float]:
     """(wall seconds, child CPU seconds) of one whole CLI run."""
     before = resource.getrusage(resource.RUSAGE_CHILDREN)
     t0 = time.monotonic()
     subprocess.run([sys.executable, "-m", "tlp_tether_sim", *arguments], check=True, env=env,
-                   stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+                   cwd=cwd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     wall = time.monotonic() - t0
     after = resource.getrusage(resource.RUSAGE_CHILDREN)
     return wall, (after.ru_utime + after.ru_stime) - (before.ru_utime + before.ru_stime)
@@ -133,14 +152,17 @@ def main() -> None:
                              "ports is sometimes discovered seconds late)")
     parser.add_argument("--prefix", type=Path,
                         help="a colcon install prefix (install/tlp_tether_sim): start its nodes")
+    parser.add_argument("--tree", action="append", type=Path,
+                        help="a source tree to start (repeatable: the trees take turns at "
+                             "every entry point of every run; default: the installed package)")
     parser.add_argument("--compile", action="store_true",
                         help="the cold cache's compile cost per function instead")
     args = parser.parse_args()
     if args.compile:
         compile_costs()
         return
-
-    import importlib
+    if args.prefix is not None and args.tree:
+        parser.error("--prefix and --tree: give one")
 
     import rclpy
     from rclpy.node import Node
@@ -148,26 +170,32 @@ def main() -> None:
     rclpy.init()
     probe = Node("startup_probe")
     received = threading.Event()
-    for _, topic, module, name in NODES:
-        kind = getattr(importlib.import_module(module), name)
-        probe.create_subscription(kind, topic, lambda _: received.set(), 10)
+    for _, topic in NODES:
+        probe.create_subscription(message_type(topic), topic, lambda _: received.set(), 10)
     threading.Thread(target=rclpy.spin, args=(probe,), daemon=True).start()
-    env = child_env(args.prefix)
+    trees = [t.resolve() for t in args.tree] if args.tree else [None]
+    tag = {tree: (f"  [{tree}]" if len(trees) > 1 else "") for tree in trees}
+    env = {tree: child_env(args.prefix, tree) for tree in trees}
     print(f"{'run':>4} {'entry point':32s}{'wall [s]':>10}{'CPU [s]':>9}")
     with tempfile.TemporaryDirectory() as tmp:
         for run in range(args.runs):
-            for name, *_ in NODES:
-                wall, cpu = node_start(node_command(name, args.prefix), env, received)
-                print(f"{run + 1:4d} {name + ' (first message)':32s}{wall:10.3f}{cpu:9.2f}",
-                      flush=True)
-                time.sleep(args.pause)
-            folder = Path(tmp) / f"run{run + 1}"  # the commands refuse to overwrite
-            folder.mkdir()
+            for name, _ in NODES:
+                for tree in trees:
+                    wall, cpu = node_start(node_command(name, args.prefix), env[tree],
+                                           received, tree)
+                    print(f"{run + 1:4d} {name + ' (first message)':32s}{wall:10.3f}"
+                          f"{cpu:9.2f}{tag[tree]}", flush=True)
+                    time.sleep(args.pause)
+            for i, tree in enumerate(trees):
+                folder = Path(tmp) / f"run{run + 1}_{i}"  # the commands refuse to overwrite
+                folder.mkdir()
             for arguments in COMMANDS:
-                line = [a.format(tmp=folder) for a in arguments]
-                wall, cpu = command_run(line, env)
-                label = " ".join(arguments[:1])
-                print(f"{run + 1:4d} {label:32s}{wall:10.3f}{cpu:9.2f}", flush=True)
+                for i, tree in enumerate(trees):
+                    line = [a.format(tmp=Path(tmp) / f"run{run + 1}_{i}") for a in arguments]
+                    wall, cpu = command_run(line, env[tree], tree)
+                    label = " ".join(arguments[:1])
+                    print(f"{run + 1:4d} {label:32s}{wall:10.3f}{cpu:9.2f}{tag[tree]}",
+                          flush=True)
     print("(targets with a warm cache: <= 1.5 s wall on a quiet machine, <= 2 CPU s; the load "
           f"average was {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores at the end)")
 

@@ -18,15 +18,14 @@ import numpy as np
 
 from ._version import __version__
 from .arguments import OneLineParser
-from .analysis.extremes import ExtremeRows
+from .errors import ParameterError, SimulationError
 from .files import parse_scalar
-from .writers import (RecordsWriter, json_safe, output_file, output_folder, provenance,
-                      write_json)
-from .model import (Beam, ParameterError, SimulationError, Stepper, TetherParameters,
-                    load_parameter_file, load_preset, natural_frequencies)
-from .model.presets import PRESETS, preset_path
 
-if TYPE_CHECKING:  # the layout module is imported where a command needs it
+# The model (numba, scipy) is imported by the commands that run it, after the arguments are
+# parsed: ``--help``, a bad option and the commands without the model start in a fraction of
+# the second the model's imports take (README, *Start-up*).
+if TYPE_CHECKING:
+    from .model import TetherParameters
     from .model.layout import Layout
 
 
@@ -80,6 +79,9 @@ def _model_changes(args: argparse.Namespace) -> dict[str, Any]:
 
 def load_params(args: argparse.Namespace) -> TetherParameters:
     """Parameters from ``--config`` (or ``--preset``), ``--set`` and ``--nodes``."""
+    from .model import load_parameter_file
+    from .model.presets import preset_path
+
     path = args.config or preset_path(args.preset)
     return load_parameter_file(path, _model_changes(args))
 
@@ -95,8 +97,10 @@ def _add_model_options(p: argparse.ArgumentParser) -> None:
 
 def modes_report(params: TetherParameters, count: int = 5) -> dict[str, Any]:
     """Static tip stretch and the lowest natural frequencies, as the JSON of ``modes --json``."""
+    from .model import Beam, natural_frequencies
     from .model.current import current_drag
     from .model.statics import static_equilibrium
+    from .writers import json_safe, provenance
 
     beam = Beam.from_parameters(params)
     modes = natural_frequencies(beam, params.tension)
@@ -242,7 +246,9 @@ def _print_stiffness(report: dict[str, Any]) -> None:
 
 
 def cmd_platform_rao(args: argparse.Namespace) -> int:
+    from .model import load_parameter_file, load_preset
     from .model.hull import Hull, connector_table
+    from .model.presets import PRESETS
 
     hull = Hull.load(args.hull)
     if args.out.exists() and not args.overwrite:
@@ -286,6 +292,7 @@ def simulate(params: TetherParameters, duration: float, *, progress: bool = Fals
     """
     from .analysis.design import fatigue_counter
     from .control import run_law
+    from .model import Stepper
 
     bar = None
     if progress:
@@ -305,9 +312,12 @@ def simulate(params: TetherParameters, duration: float, *, progress: bool = Fals
 
 def cmd_simulate(args: argparse.Namespace) -> int:
     from .analysis.design import design_checks, fatigue_counter, format_checks
+    from .analysis.extremes import ExtremeRows
     from .control import make_law
     from .control.laws import LAW_PARAMETERS
+    from .model import Beam
     from .model.timestep import resolve_time_step
+    from .writers import RecordsWriter, output_file
 
     params = load_params(args)
     output_file(args.out, args.overwrite)
@@ -360,11 +370,11 @@ def cmd_simulate(args: argparse.Namespace) -> int:
 def cmd_layout(args: argparse.Namespace) -> int:
     from .analysis.design import design_checks, format_checks
     from .layout_run import run_layout
+    from .model.coupled_platform import PlatformRecords
     from .model.layout import Layout
     from .model.stepper import COLUMN
-    from .model.coupled_platform import PlatformRecords
     from .model.tendon_set import SUMMARY_COLUMNS, SetSummary
-    from .writers import write_records, write_table
+    from .writers import json_safe, output_file, output_folder, write_records, write_table
 
     layout = Layout.load(args.file, _model_changes(args), platform=args.platform,
                          hydrodynamics=args.hydrodynamics,
@@ -582,6 +592,7 @@ def cmd_plot(args: argparse.Namespace) -> int:
     from .analysis.plots import plot_run
     from .analysis.records import read_run
     from .analysis.statistics import format_summary, summarize
+    from .writers import write_json
 
     rec = read_run(args.run, args.namespace)
     if "tip_axial_displacement" not in rec:
@@ -612,6 +623,7 @@ def cmd_study(args: argparse.Namespace) -> int:
     from .reference import run_all
     from .studies import START_NAMES, STUDIES, run_study
     from .sweep import check_run_count
+    from .writers import output_folder
 
     names = list(STUDIES) if args.name == "all" else [args.name]
     check_run_count(args.seeds * max(len(STUDIES[n]().cases) for n in names))
@@ -642,8 +654,10 @@ def cmd_study(args: argparse.Namespace) -> int:
 
 
 def cmd_sweep(args: argparse.Namespace) -> int:
+    from .model import load_preset
     from .sweep import (aggregate, check_run_count, check_tasks, make_task, parse_values,
                         read_sweep_file, run_tasks, unique_labels)
+    from .writers import output_folder, write_json
 
     spec = read_sweep_file(args.file) if args.file else {}
     preset = spec.get("preset", args.preset)
@@ -704,6 +718,8 @@ def _write_assessment(folder: Path, name: str, result: dict[str, Any], params: T
                       lines: list[str], figure: Path) -> None:
     """``<name>.json`` (with the version and every parameter) and ``<name>.md``; the table is
     printed."""
+    from .writers import write_json
+
     write_json(folder / f"{name}.json", result, params)
     (folder / f"{name}.md").write_text("\n".join(lines) + "\n")
     print("\n".join(lines[2:]))
@@ -868,7 +884,13 @@ def cmd_hydro(args: argparse.Namespace) -> int:
     return run(args)
 
 
-def build_parser() -> argparse.ArgumentParser:
+def build_parser(command: str | None = None) -> argparse.ArgumentParser:
+    """The command line's parser. With ``command`` (the word after the program's name), the
+    options of the other commands that need the model's tables (``hydro``, ``simulate``'s laws,
+    ``study``'s names) are left out, so parsing imports no numba and no scipy; None: all."""
+    def wanted(name: str) -> bool:
+        return command is None or command == name
+
     parser = OneLineParser(prog="python -m tlp_tether_sim", description=__doc__,
                            formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--version", action="version", version=__version__)
@@ -916,34 +938,36 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--overwrite", action="store_true", help="replace an existing --out")
     p.set_defaults(func=cmd_platform_rao)
 
-    from .hydro import DEFAULT_HEADINGS, DEFAULT_OMEGA
-
     p = sub.add_parser("hydro", help="a hull's A(omega), B(omega), X(omega, beta) and "
                        "hydrostatics by the panel method (Capytaine) or from WAMIT files, to "
                        "a .npz file; its radiation fit and natural periods")
-    p.add_argument("hull", type=Path, help="hull file (e.g. config/mit_nrel_tlp_hull.yaml)")
-    p.add_argument("--out", type=Path, help=".npz file to write")
-    p.add_argument("--overwrite", action="store_true", help="replace an existing --out")
-    p.add_argument("--omega", default=DEFAULT_OMEGA,
-                   help=f"frequencies, 'start:stop:step' or 'a,b,c' [rad/s] ({DEFAULT_OMEGA})")
-    p.add_argument("--headings", default=DEFAULT_HEADINGS,
-                   help=f"wave headings, 'a,b,c' or 'start:stop:step' [deg] ({DEFAULT_HEADINGS})")
-    p.add_argument("--panel-size", type=POSITIVE, help="panel size [m] (default: a sixth of "
-                   "the shortest wave, at least 24 panels round a column)")
-    p.add_argument("--deep", action="store_true", help="infinite depth (default: the hull's)")
-    p.add_argument("--no-lid", action="store_true", help="no irregular-frequency lid")
-    p.add_argument("--fit-error", type=_number(float, low=0.0, high=1.0, low_open=True),
-                   default=0.01, help="radiation memory fit error target (default 0.01)")
-    p.add_argument("--wamit", type=Path, metavar="PREFIX", help="read PREFIX.1, PREFIX.3 "
-                   "(and PREFIX.hst) instead of solving")
-    p.add_argument("--ulen", type=POSITIVE, default=1.0, help="WAMIT's ULEN [m] (default 1)")
-    p.add_argument("--data", type=Path, help="report on this .npz file instead of solving")
-    p.add_argument("--layout", metavar="LAYOUT", help="also the natural periods with this "
-                   "layout's tendons and their dynamics (the coupled hull's on the data)")
-    p.add_argument("--convergence", metavar="SIZES", help="mesh convergence instead: panel "
-                   "sizes [m] 'a,b,c', at the --omega frequencies; prints a table")
-    p.add_argument("--json", action="store_true", help="machine-readable output")
     p.set_defaults(func=cmd_hydro)
+    if wanted("hydro"):
+        from .hydro import DEFAULT_HEADINGS, DEFAULT_OMEGA
+
+        p.add_argument("hull", type=Path, help="hull file (e.g. config/mit_nrel_tlp_hull.yaml)")
+        p.add_argument("--out", type=Path, help=".npz file to write")
+        p.add_argument("--overwrite", action="store_true", help="replace an existing --out")
+        p.add_argument("--omega", default=DEFAULT_OMEGA,
+                       help=f"frequencies, 'start:stop:step' or 'a,b,c' [rad/s] ({DEFAULT_OMEGA})")
+        p.add_argument("--headings", default=DEFAULT_HEADINGS,
+                       help=f"wave headings, 'a,b,c' or 'start:stop:step' [deg] "
+                       f"({DEFAULT_HEADINGS})")
+        p.add_argument("--panel-size", type=POSITIVE, help="panel size [m] (default: a sixth of "
+                       "the shortest wave, at least 24 panels round a column)")
+        p.add_argument("--deep", action="store_true", help="infinite depth (default: the hull's)")
+        p.add_argument("--no-lid", action="store_true", help="no irregular-frequency lid")
+        p.add_argument("--fit-error", type=_number(float, low=0.0, high=1.0, low_open=True),
+                       default=0.01, help="radiation memory fit error target (default 0.01)")
+        p.add_argument("--wamit", type=Path, metavar="PREFIX", help="read PREFIX.1, PREFIX.3 "
+                       "(and PREFIX.hst) instead of solving")
+        p.add_argument("--ulen", type=POSITIVE, default=1.0, help="WAMIT's ULEN [m] (default 1)")
+        p.add_argument("--data", type=Path, help="report on this .npz file instead of solving")
+        p.add_argument("--layout", metavar="LAYOUT", help="also the natural periods with this "
+                       "layout's tendons and their dynamics (the coupled hull's on the data)")
+        p.add_argument("--convergence", metavar="SIZES", help="mesh convergence instead: panel "
+                       "sizes [m] 'a,b,c', at the --omega frequencies; prints a table")
+        p.add_argument("--json", action="store_true", help="machine-readable output")
 
     p = sub.add_parser("simulate", help="time history to CSV, as fast as possible")
     _add_model_options(p)
@@ -953,13 +977,14 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--every", type=COUNT, default=1, help="write every K-th step (K >= 1)")
     p.add_argument("--mode", choices=("constant", "harmonic", "feedback"), default="constant",
                    help="tension law (T0 = the tension parameter)")
-    from .control.laws import LAW_PARAMETERS
-
-    for lp in LAW_PARAMETERS:  # the controller node's parameters, same names and defaults
-        p.add_argument(f"--{lp.name.replace('_', '-')}", dest=lp.name,
-                       type=_number(float, low=lp.low, high=lp.high), default=lp.default,
-                       help=f"{lp.description} [{lp.unit}], in [{lp.low:g}, {lp.high:g}]")
     p.set_defaults(func=cmd_simulate)
+    if wanted("simulate"):
+        from .control.laws import LAW_PARAMETERS
+
+        for lp in LAW_PARAMETERS:  # the controller node's parameters, same names and defaults
+            p.add_argument(f"--{lp.name.replace('_', '-')}", dest=lp.name,
+                           type=_number(float, low=lp.low, high=lp.high), default=lp.default,
+                           help=f"{lp.description} [{lp.unit}], in [{lp.low:g}, {lp.high:g}]")
 
     p = sub.add_parser("layout", help="every tendon of a platform's layout together, offline")
     p.add_argument("file", nargs="?", default="mit_nrel_tlp_benchmark_layout.yaml",
@@ -1039,10 +1064,14 @@ def build_parser() -> argparse.ArgumentParser:
                    help="wall thickness for the S-N thickness correction [m]")
     p.set_defaults(func=cmd_plot)
 
-    from .studies import STUDIES
+    p = sub.add_parser("study", help="one of the paper's studies (their names: study --help), "
+                       "or all")
+    if wanted("study"):
+        from .studies import STUDIES
 
-    p = sub.add_parser("study", help="one of the paper's studies: " + ", ".join(STUDIES) + ", all")
-    p.add_argument("name", choices=list(STUDIES) + ["all"])
+        p.add_argument("name", choices=list(STUDIES) + ["all"])
+    else:
+        p.add_argument("name")
     _add_parallel_options(p)
     p.set_defaults(func=cmd_study)
 
@@ -1082,7 +1111,9 @@ def main(argv: Sequence[str] | None = None) -> int:
         from .nodes.live import main as live_main
 
         return live_main(argv[1:])
-    args = build_parser().parse_args(argv)
+    # the command's word: only its options need what they are built from (build_parser)
+    command = next((a for a in argv if not a.startswith("-")), "")
+    args = build_parser(command).parse_args(argv)
     from .bag import BagError
 
     try:

@@ -65,7 +65,6 @@ from typing import Callable, NamedTuple
 
 import numpy as np
 from scipy.linalg import expm
-from scipy.optimize import brentq
 
 from .._jit import borrow, borrow_list, njit
 from .._threads import single_blas
@@ -846,6 +845,8 @@ def _dynamic_frequency(period: Callable[[float], float], start: float, tolerance
     """omega = 2 pi / period(omega) [rad/s] from ``start``: the fixed-point iteration while it
     converges, Brent's method once two iterates bracket the root (where the tendons' inertia
     grows fast with the frequency, as in yaw, the iteration alone oscillates)."""
+    from scipy.optimize import brentq  # here: 0.18 CPU s to import, the modes' only
+
     def gap(w: float) -> float:
         t = period(w)
         return (2.0 * math.pi / t if math.isfinite(t) else 0.0) - w

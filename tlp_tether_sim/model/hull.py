@@ -58,7 +58,6 @@ from pathlib import Path
 
 import numpy as np
 from scipy import special
-from scipy.optimize import linear_sum_assignment
 
 from .parameters import ParameterError, TetherParameters
 from ..files import count_limit, read_mapping
@@ -186,6 +185,10 @@ def coupled_modes(mass: np.ndarray, stiffness: np.ndarray, tol: float = 1e-12
     the same periods, and an eigensolver would return any mixture of the two from one joint
     problem. A mode with no restoring has an infinite period.
     """
+    # here, not at the top: scipy.optimize costs 0.18 CPU s to import, and the simulators'
+    # start-up imports this module without asking for modes
+    from scipy.optimize import linear_sum_assignment
+
     n = mass.shape[0]
     parent = list(range(n))
 

@@ -43,6 +43,7 @@ from .code_check import CodeCheck
 from .columns import NamedColumns
 from .current import current_drag, node_currents
 from .diagnosis import likely_input
+from ..errors import SimulationError  # defined there for the command line; re-exported
 from .kernels import DRIVE_COLUMNS, DRIVE_TENSION, PLANAR_DRIVE_COLUMNS, Scheme, Tether, Unit
 from .motion import (DEGREES_OF_FREEDOM, HarmonicMotion, RaoMotion, drive_rows, motion_source,
                      ramped)
@@ -125,23 +126,6 @@ ENERGY_CHECK_STEPS = 50
 REFACTOR_EVERY = 16
 #: Steps between direct evaluations of the wave phases (rotation in between).
 RESYNC_EVERY = 1000
-
-
-class SimulationError(RuntimeError):
-    """The solution diverged or became non-finite; the stepper must be reset.
-
-    Parameters
-    ----------
-    message : str
-        What failed, where and when.
-    records : Records or ndarray, optional
-        The rows completed before the failure (a block of :meth:`Stepper.advance`), or None
-        (a single step, a start-up that failed).
-    """
-
-    def __init__(self, message: str, *, records: np.ndarray | None = None) -> None:
-        super().__init__(message)
-        self.records = records
 
 
 #: The own motion source of a tendon not built yet (a layout drives its tops itself).
