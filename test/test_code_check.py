@@ -284,3 +284,40 @@ def test_records_equal_the_reference_tree_except_the_check(name, tmp_path):
             assert np.array_equal(values, new["utilisation_axial_bending"]), name
         else:
             assert np.array_equal(values, new[c]), (name, c)
+
+
+def test_the_closed_form_collapse_pressure_is_brents_root_of_the_cubic():
+    # DNV-OS-F101's (p_c - p_el)(p_c^2 - p_p^2) = p_c p_el p_p f_0 D / t, solved by Brent's
+    # method (as the code did) against the closed form, over thin to thick walls and ovalities
+    from scipy.optimize import brentq
+
+    def brent(q):
+        d, t = q.outer_diameter, q.wall_thickness
+        p_el = 2.0 * q.youngs_modulus * (t / d) ** 3 / (1.0 - q.poissons_ratio**2)
+        p_p = 2.0 * q.yield_stress * q.fabrication_factor * t / d
+        k = p_el * p_p * q.ovality * d / t
+        return brentq(lambda x: (x - p_el) * (x * x - p_p**2) - x * k, 0.0, min(p_el, p_p),
+                      xtol=1e-300, rtol=1e-15), p_el, p_p
+
+    for name in PRESETS:  # the presets' sections: to the last bit (their records rest on it)
+        p = load_preset(name)
+        if p.inner_diameter > 0.0:
+            d, t = p.outer_diameter, p.wall_thickness
+            p_el = 2.0 * p.youngs_modulus * (t / d) ** 3 / (1.0 - p.poissons_ratio**2)
+            p_p = 2.0 * p.yield_stress * p.fabrication_factor * t / d
+            upper, k = min(p_el, p_p), p_el * p_p * p.ovality * d / t
+            x = brentq(lambda x: (x - p_el / upper) * (x * x - (p_p / upper) ** 2)
+                       - x * k / upper**2, 0.0, 1.0, xtol=1e-15, rtol=1e-15)
+            assert collapse_pressures(p)[0] == x * upper, name
+    p = load_preset("tlp_tendon")
+    rng = np.random.default_rng(5)
+    worst = 0.0
+    for _ in range(400):
+        wall = p.outer_diameter * rng.uniform(0.005, 0.2)
+        q = p.replace(inner_diameter=p.outer_diameter - 2.0 * wall,
+                      ovality=rng.uniform(0.0005, 0.05), yield_stress=rng.uniform(2e8, 9e8))
+        got, want = collapse_pressures(q), brent(q)
+        assert got[1:] == pytest.approx(want[1:], rel=1e-15)
+        assert got[0] < min(got[1], got[2])
+        worst = max(worst, abs(got[0] - want[0]) / want[0])
+    assert worst <= 1e-9, worst

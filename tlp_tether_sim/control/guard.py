@@ -45,8 +45,6 @@ import math
 from collections import deque
 from dataclasses import dataclass
 
-from ..model.beam import first_axial_omega
-from ..model.code_check import utilisation_per_axial_stress
 from ..model.parameters import TetherParameters
 
 #: Periods of the first axial mode in the guard's window and in the step-response measurement.
@@ -153,6 +151,10 @@ class TensionGuard:
     """
 
     def __init__(self, params: TetherParameters) -> None:
+        # here: the modules of the compiled kernels (numba), which a controller does not need
+        from ..model.beam import first_axial_omega
+        from ..model.code_check import utilisation_per_axial_stress
+
         self.rate_step = params.tension_rate_limit * params.time_step  # [N per step]
         self.trip = params.utilisation_trip
         # utilisation per newton of end tension at most, for the bound on a rise

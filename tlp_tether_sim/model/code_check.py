@@ -102,14 +102,18 @@ def _middle_root(a: float, b: float, c: float) -> float:
     """The root in (0, 1) of (x - a)(x^2 - b^2) = c x, i.e. of x^3 - a x^2 - (b^2 + c) x +
     a b^2 (x = p_c / min(p_el, p_p), so max(a, b) >= min(a, b) = 1, c > 0): positive at 0,
     negative at 1, the product of the roots -a b^2 < 0, so three real roots, one below 0,
-    one in (0, 1), one above 1. Viete's trigonometric form of the three, no iteration."""
+    one in (0, 1), one above 1. Viete's trigonometric form of the three, then one Newton step
+    against its rounding (4-14 ulps on the presets' sections, 0 after it)."""
     # x = y + a / 3: y^3 + p y + q = 0, p < 0 (three real roots)
     p = -(b * b + c) - a * a / 3.0
     q = -2.0 * a**3 / 27.0 - a * (b * b + c) / 3.0 + a * b * b
     r = 2.0 * math.sqrt(-p / 3.0)
     phase = math.acos(max(-1.0, min(1.0, 3.0 * q / (p * r)))) / 3.0
     # r cos(phase - 2 pi k / 3), k = 0, 1, 2: the largest, the middle and the smallest root
-    return r * math.cos(phase - 2.0 * math.pi / 3.0) + a / 3.0
+    x = r * math.cos(phase - 2.0 * math.pi / 3.0) + a / 3.0
+    residual = (x - a) * (x * x - b * b) - c * x
+    slope = (x * x - b * b) + 2.0 * x * (x - a) - c  # < 0 at the middle root
+    return x - residual / slope
 
 
 def section_centres(p: TetherParameters) -> np.ndarray:
