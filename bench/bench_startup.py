@@ -1,6 +1,7 @@
 """Start-up of every entry point with a warm numba cache, and what a cold cache costs.
 
     .venv/bin/python bench/bench_startup.py [--runs 3] [--prefix install/tlp_tether_sim]
+    .venv/bin/python bench/bench_startup.py --tree /tmp/base --tree . [--runs 3]
     .venv/bin/python bench/bench_startup.py --compile
 
 Warm (the default): for each run, every node (``simulator``, ``layout_simulator``,
@@ -10,7 +11,12 @@ node's CPU time then (``/proc/<pid>/stat``); then CLI commands run whole (``mode
 ``simulate``, a 1 s ``layout``, ``--help``): wall and CPU (of the child). ``--prefix`` starts
 the executables a ``colcon build`` installed under that prefix (``lib/tlp_tether_sim/<exe>``,
 its ``site-packages`` first on the path) instead of ``python -m``: the first run after a build
-is then the start from ``colcon build`` to the first message.
+is then the start from ``colcon build`` to the first message. ``--tree DIR`` (repeatable)
+starts the package of each source tree instead (``PYTHONPATH`` and the working folder), the
+trees taking turns at every entry point of every run: a change against its baseline (a
+``git worktree`` of the older commit, its numba cache warmed first) under the same load.
+The probe subscribes each node's first topic with the type :mod:`tlp_tether_sim.interface`
+gives it.
 
 ``--compile``: :func:`tlp_tether_sim.warm.warm` in a fresh process with an empty
 numba cache (``NUMBA_CACHE_DIR`` in a temporary folder): the CPU seconds numba spends per
@@ -176,6 +182,7 @@ def main() -> None:
     trees = [t.resolve() for t in args.tree] if args.tree else [None]
     tag = {tree: (f"  [{tree}]" if len(trees) > 1 else "") for tree in trees}
     env = {tree: child_env(args.prefix, tree) for tree in trees}
+    results: dict[tuple[str, Path | None], list[tuple[float, float]]] = {}
     print(f"{'run':>4} {'entry point':32s}{'wall [s]':>10}{'CPU [s]':>9}")
     with tempfile.TemporaryDirectory() as tmp:
         for run in range(args.runs):
@@ -183,6 +190,7 @@ def main() -> None:
                 for tree in trees:
                     wall, cpu = node_start(node_command(name, args.prefix), env[tree],
                                            received, tree)
+                    results.setdefault((name, tree), []).append((wall, cpu))
                     print(f"{run + 1:4d} {name + ' (first message)':32s}{wall:10.3f}"
                           f"{cpu:9.2f}{tag[tree]}", flush=True)
                     time.sleep(args.pause)
@@ -194,8 +202,13 @@ def main() -> None:
                     line = [a.format(tmp=Path(tmp) / f"run{run + 1}_{i}") for a in arguments]
                     wall, cpu = command_run(line, env[tree], tree)
                     label = " ".join(arguments[:1])
+                    results.setdefault((label, tree), []).append((wall, cpu))
                     print(f"{run + 1:4d} {label:32s}{wall:10.3f}{cpu:9.2f}{tag[tree]}",
                           flush=True)
+    print("\nevery run, wall / CPU [s]:")
+    for (label, tree), rows in results.items():
+        runs = ", ".join(f"{w:.2f} / {c:.2f}" for w, c in rows)
+        print(f"  {label:18s}{runs}{tag[tree]}")
     print("(targets with a warm cache: <= 1.5 s wall on a quiet machine, <= 2 CPU s; the load "
           f"average was {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores at the end)")
 
