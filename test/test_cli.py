@@ -207,6 +207,42 @@ def test_the_compiled_csv_formatter_writes_what_percent_9g_writes():
     assert format_rows(rows).decode("ascii") == expected
 
 
+def _imported(*args: str) -> set[str]:
+    """The modules a ``python -X importtime`` run of ``args`` imported (it must exit 0)."""
+    r = subprocess.run([sys.executable, "-X", "importtime", *args], capture_output=True,
+                       text=True, cwd=ROOT, timeout=300)
+    assert r.returncode == 0, r.stderr[-2000:]
+    return {line.rsplit("|", 1)[-1].strip() for line in r.stderr.splitlines()
+            if line.startswith("import time:")}
+
+
+def _heavy(imported: set[str]) -> set[str]:
+    return {m for m in imported if m.split(".")[0] in ("numba", "scipy")}
+
+
+def test_parsing_the_command_line_imports_no_numba_and_no_scipy():
+    # the arguments are parsed before the model is imported: --help and the commands
+    # without the model start in a fraction of a second
+    assert not _heavy(_imported("-m", "tlp_tether_sim", "--help"))
+    assert not _heavy(_imported("-m", "tlp_tether_sim", "plot", "--help"))
+    # a command's own options, built from the model's tables, are there for that command
+    r = run("simulate", "--help")
+    from tlp_tether_sim.control.laws import LAW_PARAMETERS
+
+    for lp in LAW_PARAMETERS:
+        assert f"--{lp.name.replace('_', '-')}" in r.stdout
+    from tlp_tether_sim.studies import STUDIES
+
+    r = run("study", "no_such_study", check=False)
+    assert r.returncode == 2 and "invalid choice: 'no_such_study'" in r.stderr
+    assert all(name in r.stderr for name in STUDIES)
+
+
+def test_the_controller_node_imports_no_numba_and_no_scipy():
+    pytest.importorskip("rclpy")
+    assert not _heavy(_imported("-c", "import tlp_tether_sim.nodes.controller"))
+
+
 def test_modes_runs_as_plain_python_without_importing_numba():
     # modes starts in ~1 s: the compiled beam functions run as Python there (loading numba's
     # cache alone took 0.7 s); the result is the compiled one
