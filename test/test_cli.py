@@ -1,4 +1,10 @@
-"""The command line, as other programs use it (subprocess, JSON, CSV)."""
+"""The command line, as other programs use it (subprocess, JSON, CSV).
+
+A test about what a command writes or refuses calls the command's entry in this process
+(:func:`call`, cli_helpers.cli: 2.5-3 CPU s less per case); the process itself, as a user
+starts it, is checked by test_modes_json, test_simulate_writes_csv_with_header and
+test_modes_runs_as_plain_python_without_importing_numba.
+"""
 
 import csv
 import json
@@ -8,6 +14,7 @@ import sys
 from pathlib import Path
 
 import pytest
+from cli_helpers import cli
 
 ROOT = Path(__file__).resolve().parents[1]
 CONFIG = ROOT / "config" / "tether.yaml"
@@ -16,6 +23,14 @@ CONFIG = ROOT / "config" / "tether.yaml"
 def run(*args, check=True):
     return subprocess.run([sys.executable, "-m", "tlp_tether_sim", *args], capture_output=True,
                           text=True, check=check, cwd=ROOT, timeout=300)
+
+
+def call(*args, check=True):
+    """:func:`run` through the command's entry in this process."""
+    r = cli(*args, cwd=ROOT, timeout=300)
+    if check and r.returncode:
+        raise subprocess.CalledProcessError(r.returncode, r.args, r.stdout, r.stderr)
+    return r
 
 
 def test_modes_json():
@@ -35,7 +50,7 @@ def test_modes_json():
 
 
 def test_modes_set_and_nodes_shorthand():
-    a = json.loads(run("modes", "--config", str(CONFIG), "--json", "--nodes", "28",
+    a = json.loads(call("modes", "--config", str(CONFIG), "--json", "--nodes", "28",
                        "--set", "tension=2.0e7", "--set", "base_spring_stiffness=.inf").stdout)
     assert a["nodes"] == 28
     assert a["parameters"]["tension"] == 2.0e7
@@ -43,10 +58,10 @@ def test_modes_set_and_nodes_shorthand():
 
 
 def test_bad_parameter_is_a_clear_error():
-    r = run("modes", "--config", str(CONFIG), "--set", "nodes=3", check=False)
+    r = call("modes", "--config", str(CONFIG), "--set", "nodes=3", check=False)
     assert r.returncode == 2
     assert "nodes" in r.stderr and "3" in r.stderr and "[4, 5000]" in r.stderr
-    r = run("modes", "--config", str(CONFIG), "--set", "typo_name=1", check=False)
+    r = call("modes", "--config", str(CONFIG), "--set", "typo_name=1", check=False)
     assert r.returncode == 2 and "typo_name" in r.stderr
 
 
@@ -75,7 +90,7 @@ def test_simulate_writes_csv_with_header(tmp_path):
 
 def test_simulate_harmonic_law_and_fatigue_at_the_most_loaded_section(tmp_path):
     out = tmp_path / "h.csv"
-    r = run("simulate", "--duration", "60", "--out", str(out), "--mode", "harmonic",
+    r = call("simulate", "--duration", "60", "--out", str(out), "--mode", "harmonic",
             "--amplitude", "3.0e6", "--frequency", "6.0", "--set", "significant_wave_height=0")
     rows = list(csv.DictReader(out.open()))
     t = [float(x["time_s"]) for x in rows]
@@ -125,30 +140,30 @@ def test_simulate_harmonic_law_and_fatigue_at_the_most_loaded_section(tmp_path):
 def test_bad_input_exits_2_with_name_value_and_range(tmp_path, argv, words):
     if argv[0] == "simulate":
         argv = argv + ["--out", str(tmp_path / "run.csv")]
-    r = run(*argv, check=False)
+    r = call(*argv, check=False)
     assert r.returncode == 2, r.stderr
     assert words in r.stderr and "Traceback" not in r.stderr
     assert not (tmp_path / "run.csv").exists()
 
 
 def test_output_and_config_files_are_checked(tmp_path):
-    r = run("simulate", "--duration", "1", "--out", str(tmp_path), check=False)
+    r = call("simulate", "--duration", "1", "--out", str(tmp_path), check=False)
     assert r.returncode == 2 and "is a directory" in r.stderr
     out = tmp_path / "run.csv"
     out.write_text("precious")
-    r = run("simulate", "--duration", "1", "--out", str(out), check=False)
+    r = call("simulate", "--duration", "1", "--out", str(out), check=False)
     assert r.returncode == 2 and "--overwrite" in r.stderr
     assert out.read_text() == "precious"  # not overwritten silently
-    r = run("simulate", "--duration", "0.1", "--out", str(out), "--overwrite", check=False)
+    r = call("simulate", "--duration", "0.1", "--out", str(out), "--overwrite", check=False)
     assert r.returncode == 0 and out.read_text().startswith("time_s")
     bad = tmp_path / "bad.yaml"
     bad.write_text("a: [unclosed\n")
-    r = run("modes", "--config", str(bad), check=False)
+    r = call("modes", "--config", str(bad), check=False)
     assert r.returncode == 2 and "not valid YAML" in r.stderr and "Traceback" not in r.stderr
-    r = run("modes", "--config", str(tmp_path / "missing.yaml"), check=False)
+    r = call("modes", "--config", str(tmp_path / "missing.yaml"), check=False)
     assert r.returncode == 2 and "No such file" in r.stderr
     bad.write_text("- a list\n")
-    r = run("modes", "--config", str(bad), check=False)
+    r = call("modes", "--config", str(bad), check=False)
     assert r.returncode == 2 and "ros__parameters" in r.stderr and "Traceback" not in r.stderr
 
 
@@ -156,12 +171,12 @@ def test_every_output_says_version_seed_and_parameters(tmp_path):
     from tlp_tether_sim import __version__
 
     out = tmp_path / "run.csv"
-    run("simulate", "--duration", "2", "--out", str(out), "--set", "wave_seed=7")
+    call("simulate", "--duration", "2", "--out", str(out), "--set", "wave_seed=7")
     sweep = tmp_path / "sweep"
-    run("sweep", "--param", "significant_wave_height", "--values", "4,8", "--seeds", "2",
+    call("sweep", "--param", "significant_wave_height", "--values", "4,8", "--seeds", "2",
         "--duration", "5", "--out", str(sweep))
     docs = {"run.json": json.loads(out.with_suffix(".json").read_text()),
-            "modes": json.loads(run("modes", "--json", "--set", "wave_seed=7").stdout),
+            "modes": json.loads(call("modes", "--json", "--set", "wave_seed=7").stdout),
             "sweep_results.json": json.loads((sweep / "sweep_results.json").read_text()),
             "sweep_summary.json": json.loads((sweep / "sweep_summary.json").read_text())}
     for name, doc in docs.items():

@@ -3,9 +3,10 @@ refused in one line with the documented exit code (2 bad input, 3 a model that d
 no static state), within bounded memory and before any work; names that key results are
 unique; a full disk, a removed bag folder and a failed repair leave readable bags.
 
-The command-line cases run as a user runs them (a subprocess), under an address-space cap
-(CAP_BYTES) and a generous timeout, so that an input that would eat the machine fails here
-instead.
+The command-line cases call the command's entry in this process (cli_helpers.cli) under an
+address-space cap (CAP_BYTES above the process's size) and a generous time limit, so that an
+input that would eat the machine fails here instead; one case runs the command as a user runs
+it (a subprocess, under the same cap), and so do the nodes' cases.
 """
 
 from __future__ import annotations
@@ -21,6 +22,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 import yaml
+from cli_helpers import cli
 
 from tlp_tether_sim.model import ParameterError, load_preset
 from tlp_tether_sim.model.presets import config_dir
@@ -37,6 +39,13 @@ def _cap() -> None:
 
 
 def run(*args, timeout=240, env=None, cwd=ROOT):
+    """The command line through its entry in this process, capped as :func:`run_process` is:
+    (exit code, stdout, stderr)."""
+    r = cli(*args, env=env, cwd=cwd, cap_bytes=CAP_BYTES, timeout=timeout)
+    return r.returncode, r.stdout, r.stderr
+
+
+def run_process(*args, timeout=240, env=None, cwd=ROOT):
     """The command line as a user runs it: (exit code, stdout, stderr)."""
     r = subprocess.run([sys.executable, "-m", "tlp_tether_sim", *map(str, args)],
                        capture_output=True, text=True, cwd=cwd, timeout=timeout,
@@ -656,3 +665,13 @@ def test_exit_codes_are_documented():
 ])
 def test_a_bad_option_is_one_line_not_the_usage_block(args, words):
     refused(run(*args, timeout=60), words)
+
+
+def test_the_command_as_a_process_refuses_in_one_line_under_the_cap(tmp_path):
+    # the cases above through the entry in this process; here as a user's process: argparse's
+    # exit through the interpreter, and a bomb read under the process's own address-space cap
+    refused(run_process("modes", "--no-such-option", timeout=60),
+            "unrecognized arguments: --no-such-option")
+    path = tmp_path / "bomb.yaml"
+    path.write_text("notes:\n" + BOMB + "source: *a8\n")
+    refused(run_process("modes", "--config", path), "YAML nodes once its aliases")
