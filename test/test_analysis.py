@@ -50,9 +50,11 @@ def test_dominant_frequency_of_a_two_tone_signal():
 
 def test_plot_command_on_a_csv(tmp_path):
     csv = tmp_path / "run.csv"
+    from cli_helpers import cli
+
+    # the run through simulate's entry in-process (test_cli starts it whole); plot as a process
+    assert cli("simulate", "--duration", "200", "--out", csv, cwd=ROOT).returncode == 0
     env_run = [sys.executable, "-m", "tlp_tether_sim"]
-    subprocess.run(env_run + ["simulate", "--duration", "200", "--out", str(csv)], check=True,
-                   capture_output=True, cwd=ROOT, timeout=300)
     out = subprocess.run(env_run + ["plot", str(csv), "--out", str(tmp_path / "fig")], check=True,
                          capture_output=True, text=True, cwd=ROOT, timeout=300).stdout
     for name in ("tip.png", "tension.png", "stress.png", "psd.png", "summary.json"):

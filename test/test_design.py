@@ -149,10 +149,10 @@ def test_assess_storm_command(tmp_path):
     assert q["min_effective_tension"]["quantile"] < q["min_effective_tension"]["mpm"]
     assert (tmp_path / "storm_probability.png").stat().st_size > 10_000
     assert "MPM" in (tmp_path / "storm.md").read_text()
-    again = subprocess.run([sys.executable, "-m", "tlp_tether_sim", "assess", "storm",
-                            "--duration",
-                            "120", "--seeds", "4", "--out", str(tmp_path)], capture_output=True,
-                           text=True, timeout=300)
+    from cli_helpers import cli  # the refusal through the command's entry, in-process
+
+    again = cli("assess", "storm", "--duration", "120", "--seeds", "4", "--out", tmp_path,
+                timeout=300)
     assert again.returncode == 2 and "--overwrite" in again.stderr
 
 

@@ -392,8 +392,7 @@ def _fuzz(tmp_path: Path, name: str, cases: int) -> None:
 ])
 def test_fuzzed_files_refused_in_process_exit_2_in_one_line_on_the_command_line(tmp_path, name,
                                                                                 command):
-    import subprocess
-    import sys
+    from cli_helpers import cli  # the command's entry in-process (test_hostile: one process)
 
     reader, files = READERS[name]
     rng = random.Random(f"issue 27 command line {name}")
@@ -409,8 +408,7 @@ def test_fuzzed_files_refused_in_process_exit_2_in_one_line_on_the_command_line(
         except ParameterError as err:
             message = str(err)
         args = [a.format(path=path, tmp=tmp_path) for a in command]
-        r = subprocess.run([sys.executable, "-m", "tlp_tether_sim", *args], capture_output=True,
-                           text=True, timeout=240, cwd=Path(__file__).resolve().parents[1])
+        r = cli(*args, timeout=240, cwd=Path(__file__).resolve().parents[1])
         lines = [ln for ln in r.stderr.splitlines() if ln.strip()]
         assert r.returncode == 2 and lines == [f"error: {message}"], (data[:200], r.stderr)
         tried += 1

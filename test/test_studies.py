@@ -107,7 +107,8 @@ def test_sweep_command_with_a_yaml_file(tmp_path):
     assert len(rows) == 4 and {r["case"] for r in rows} == {"significant_wave_height=6",
                                                             "significant_wave_height=12"}
     assert "significant_wave_height=12" in out
-    bad = subprocess.run([sys.executable, "-m", "tlp_tether_sim", "sweep", "--param", "nodes",
-                          "--values", "2,3", "--out", str(tmp_path / "b")], capture_output=True,
-                         text=True, timeout=120)
+    from cli_helpers import cli  # the refusal through the command's entry, in-process
+
+    bad = cli("sweep", "--param", "nodes", "--values", "2,3", "--out", tmp_path / "b",
+              timeout=120)
     assert bad.returncode == 2 and "nodes" in bad.stderr

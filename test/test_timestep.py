@@ -2,8 +2,6 @@
 
 import json
 import math
-import subprocess
-import sys
 
 import numpy as np
 import pytest
@@ -100,14 +98,16 @@ def test_a_feedback_law_jumps_and_needs_the_axial_mode_resolved():
 
 def test_simulate_chooses_the_step_says_so_and_refuses_a_chosen_step_too_long(tmp_path):
     out = tmp_path / "h.csv"
-    cmd = [sys.executable, "-m", "tlp_tether_sim", "simulate", "--duration", "2", "--mode",
-           "harmonic", "--amplitude", "1e6", "--frequency", "15", "--out", str(out)]
-    r = subprocess.run(cmd, capture_output=True, text=True, timeout=300, check=True)
+    from cli_helpers import cli  # the command's entry in-process (test_cli starts it whole)
+
+    cmd = ["simulate", "--duration", "2", "--mode", "harmonic", "--amplitude", "1e6",
+           "--frequency", "15", "--out", out]
+    r = cli(*cmd, timeout=300)
+    assert r.returncode == 0, r.stderr
     assert "time_step 0.02 s -> 0.01 s" in r.stderr
     side = json.loads(out.with_suffix(".json").read_text())
     assert side["parameters"]["time_step"] == 0.01 and "axial mode" in side["time_step_note"]
-    bad = subprocess.run(cmd + ["--set", "time_step=0.02", "--overwrite"], capture_output=True,
-                         text=True, timeout=300)
+    bad = cli(*cmd, "--set", "time_step=0.02", "--overwrite", timeout=300)
     assert bad.returncode == 2 and "time_step" in bad.stderr and "(0, 0.0126" in bad.stderr
 
 

@@ -247,15 +247,15 @@ def test_current_profiles_power_and_table(tmp_path):
 
 def test_modes_json_reports_the_static_deflection_under_current():
     import json
-    import subprocess
-    import sys
 
-    out = subprocess.run([sys.executable, "-m", "tlp_tether_sim", "modes", "--json", "--set",
-                          "current_speed=1.0"], capture_output=True, text=True, check=True)
+    from cli_helpers import cli  # the command's entry in-process (test_cli starts it whole)
+
+    out = cli("modes", "--json", "--set", "current_speed=1.0")
+    assert out.returncode == 0, out.stderr
     report = json.loads(out.stdout)
     assert report["static_tip_transverse_displacement_m"] > 0.05  # down-current
-    out = subprocess.run([sys.executable, "-m", "tlp_tether_sim", "modes", "--json"],
-                         capture_output=True, text=True, check=True)
+    out = cli("modes", "--json")
+    assert out.returncode == 0, out.stderr
     assert json.loads(out.stdout)["static_tip_transverse_displacement_m"] == 0.0
 
 
