@@ -155,7 +155,10 @@ def _spin_keeping_up(ex, sim, taken, until, stall: float) -> bool:
 def test_closed_loop_over_ros_on_sim_time():
     """Feedback beats constant tension over ROS too: simulator on /clock, controller on sim
     time."""
-    duration = 240.0
+    # 60 s: both peaks fall near 20 s (seed 3; offline: constant 1.795 m at 20.4 s, feedback
+    # 1.428 m at 19.9 s, ratio 0.80, as over 240 s: 0.80), so the bounds below judge the same
+    # transient at a quarter of the ROS traffic
+    duration = 60.0
     RTF = 10.0  # noqa: N806  (the rate it keeps when this process keeps up; held when not)
     results = {}
     for mode in ("constant", "feedback"):
