@@ -148,8 +148,9 @@ def test_simulator_run_recorded_in_process_then_plotted(tmp_path):
     assert np.array_equal(run["tension"].time, run["tip_transverse_displacement"].time)
     t = run["tip_axial_displacement"].time
     assert np.all(np.diff(t) > 0)  # sim-time stamps
-    out = subprocess.run([sys.executable, "-m", "tlp_tether_sim", "plot", str(bag), "--out",
-                          str(tmp_path / "figs")], capture_output=True, text=True, timeout=300)
+    from cli_helpers import cli  # plot's entry in-process (test_analysis starts it whole)
+
+    out = cli("plot", bag, "--out", tmp_path / "figs", timeout=300)
     assert out.returncode == 0, out.stderr
     assert (tmp_path / "figs" / "psd.png").is_file()
     assert "tip_transverse_displacement" in out.stdout
