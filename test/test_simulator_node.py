@@ -292,24 +292,38 @@ def test_max_steps_per_tick_zero_is_refused():
             make_sim(ctx, max_steps_per_tick=0)
 
 
-@pytest.mark.parametrize("text,words", [
-    ("a: [unclosed\n", "not valid YAML"),
-    (None, "cannot read it"),
-    ("/**:\n  ros__parameters:\n    bogus_key: 3\n", "unknown parameter(s) 'bogus_key'"),
-    ("- just a list\n", "expected '<node name>: ros__parameters"),
+@pytest.mark.parametrize("text,words,before_init", [
+    ("a: [unclosed\n", "not valid YAML", True),
+    (None, "cannot read it", True),
+    # the node itself refuses an unknown name, after rclpy.init: a process
+    ("/**:\n  ros__parameters:\n    bogus_key: 3\n", "unknown parameter(s) 'bogus_key'", False),
+    ("- just a list\n", "expected '<node name>: ros__parameters", True),
 ])
-def test_params_file_errors_exit_2_with_one_line(tmp_path, text, words):
+def test_params_file_errors_exit_2_with_one_line(tmp_path, monkeypatch, capsys, text, words,
+                                                 before_init):
     import subprocess
     import sys
+
+    from tlp_tether_sim.nodes import simulator
 
     path = tmp_path / "params.yaml"
     if text is not None:
         path.write_text(text)
-    r = subprocess.run([sys.executable, "-m", "tlp_tether_sim.nodes.simulator", "--ros-args",
-                        "--params-file", str(path)], capture_output=True, text=True, timeout=60)
-    assert r.returncode == 2
-    lines = [ln for ln in r.stderr.splitlines() if ln.strip()]
-    assert len(lines) == 1 and words in lines[0], r.stderr
+    args = ["--ros-args", "--params-file", str(path)]
+    if not before_init:  # as a user starts the node (a process)
+        r = subprocess.run([sys.executable, "-m", "tlp_tether_sim.nodes.simulator", *args],
+                           capture_output=True, text=True, timeout=60)
+        code, err = r.returncode, r.stderr
+    else:  # the file's own errors: the node's entry in this process, refused before rclpy.init
+
+        def init(*_, **__):
+            raise AssertionError("rclpy.init reached: the params file was not refused first")
+
+        monkeypatch.setattr("rclpy.init", init)
+        code, err = simulator.main(args), capsys.readouterr().err
+    assert code == 2
+    lines = [ln for ln in err.splitlines() if ln.strip()]
+    assert len(lines) == 1 and words in lines[0], err
 
 
 @pytest.mark.parametrize("changes,level,words", [
