@@ -1,9 +1,10 @@
 """The command line's entry, :func:`tlp_tether_sim.cli.main`, called in the test's own process.
 
-A ``python -m tlp_tether_sim ...`` process costs 2.5-3 CPU s of interpreter, numpy, scipy and
-numba start before the command does anything; a test that checks what a command refuses or
-writes, not the process itself, calls the same entry here (each command keeps one test that
-starts it whole, in test_cli.py or test_hostile.py). What differs from a process, and how it
+A ``python -m tlp_tether_sim ...`` process costs 1-3.5 CPU s of interpreter and imports before
+the command does anything (measured warm: ``modes`` refusing an option 1.2, ``sweep`` refusing
+a value 2.2, ``plot`` refusing a file 3.7, ``simulate --duration 1`` 3.5); a test that checks
+what a command refuses or writes, not the process itself, calls the same entry here (each
+command keeps one test that starts it whole). What differs from a process, and how it
 is kept equivalent:
 
 - stdout and stderr: redirected to strings for the call; every warning the command raises

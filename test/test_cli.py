@@ -1,7 +1,7 @@
 """The command line, as other programs use it (subprocess, JSON, CSV).
 
 A test about what a command writes or refuses calls the command's entry in this process
-(:func:`call`, cli_helpers.cli: 2.5-3 CPU s less per case); the process itself, as a user
+(:func:`call`, cli_helpers.cli: 1-3.5 CPU s less per case); the process itself, as a user
 starts it, is checked by test_modes_json, test_simulate_writes_csv_with_header and
 test_modes_runs_as_plain_python_without_importing_numba.
 """
