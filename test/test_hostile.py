@@ -675,3 +675,10 @@ def test_the_command_as_a_process_refuses_in_one_line_under_the_cap(tmp_path):
     path = tmp_path / "bomb.yaml"
     path.write_text("notes:\n" + BOMB + "source: *a8\n")
     refused(run_process("modes", "--config", path), "YAML nodes once its aliases")
+    # the two commands whose other cases all run in-process: one refusal each as a process
+    refused(run_process("platform-rao", config_dir() / "mit_nrel_tlp_hull.yaml", "--x", "nan",
+                        "--z", "-55", "--hs", "6", "--tp", "10", "--out", tmp_path / "r.yaml"),
+            "argument --x: nan is not a finite number")
+    refused(run_process("study", "lab_tension", "--seeds", "1", "--duration", "1e5",
+                        "--workers", "1", "--out", path, timeout=200),
+            f"--out {path} is a file; give a folder")
