@@ -89,20 +89,29 @@ def gumbel_fit(values: np.ndarray, *, tail: str = "max",
             "ks_pvalue": float(ks.pvalue), "probplot_r": float(r), "samples": values.tolist()}
 
 
-def storm(*, preset: str, config: str | None, changes: dict[str, Any], duration: float, seeds: int,
-          percentile: float, workers: int | None = None, dask_address: str | None = None,
-          progress: bool = False) -> dict[str, Any]:
-    """Run ``seeds`` storms and fit the extremes (see the module docstring)."""
-    check_run_count(seeds)
-    tasks = [make_task(preset=preset, config=config, duration=duration, seed=seed,
-                       changes=changes, label="storm") for seed in range(1, seeds + 1)]
+def _run_storms(tasks: list[dict[str, Any]], *, workers: int | None,
+                dask_address: str | None, progress: bool) -> list[dict[str, Any]]:
+    """The storms' results (:func:`~.sweep.run_tasks`), refused before they run beyond the
+    budgets; any that diverged stop the assessment, naming the first."""
     check_tasks(tasks, workers=workers)
     results = run_tasks(tasks, workers=workers, dask_address=dask_address, progress=progress,
                         desc="storm")
     failed = [r for r in results if r["status"] != "ok"]
     if failed:
-        raise SimulationError(f"{len(failed)} of {seeds} storms diverged; seed "
+        raise SimulationError(f"{len(failed)} of {len(tasks)} storms diverged; seed "
                               f"{failed[0]['seed']}: {failed[0]['status']}")
+    return results
+
+
+def storm(*, preset: str, config: str | None, changes: dict[str, Any], duration: float, seeds: int,
+          percentile: float, workers: int | None = None, dask_address: str | None = None,
+          progress: bool = False) -> dict[str, Any]:
+    """Run ``seeds`` storms and fit the extremes (see the module docstring)."""
+    check_run_count(seeds)
+    results = _run_storms([make_task(preset=preset, config=config, duration=duration, seed=seed,
+                                     changes=changes, label="storm")
+                           for seed in range(1, seeds + 1)],
+                          workers=workers, dask_address=dask_address, progress=progress)
     out: dict[str, Any] = {"duration_s": duration, "seeds": seeds, "percentile": percentile,
                            "quantities": {}}
     for metric, unit, tail, label in STORM_QUANTITIES:
@@ -158,16 +167,10 @@ def layout_storm(layout_path: str, *, changes: dict[str, Any], without: tuple[st
     check_run_count(seeds)
     without = tuple(without)
     intact, layout, changes = storm_layout(layout_path, changes, without)
-    tasks = [make_task(preset="", layout=str(layout_path), duration=duration, seed=seed,
-                       changes=changes, label="storm", without=without)
-             for seed in range(1, seeds + 1)]
-    check_tasks(tasks, workers=workers)
-    results = run_tasks(tasks, workers=workers, dask_address=dask_address, progress=progress,
-                        desc="storm")
-    failed = [r for r in results if r["status"] != "ok"]
-    if failed:
-        raise SimulationError(f"{len(failed)} of {seeds} storms diverged; seed "
-                              f"{failed[0]['seed']}: {failed[0]['status']}")
+    results = _run_storms([make_task(preset="", layout=str(layout_path), duration=duration,
+                                     seed=seed, changes=changes, label="storm", without=without)
+                           for seed in range(1, seeds + 1)],
+                          workers=workers, dask_address=dask_address, progress=progress)
     tendons = []
     for t in layout.tendons:
         row: dict[str, Any] = {"name": t.name, "x_m": t.x, "y_m": t.y, "slack_events": sum(
