@@ -225,6 +225,16 @@ def test_a_tendon_fails_on_its_service_and_at_its_start_up_time():
     topics = {ifc.DIAGNOSTICS: DiagnosticArray,
             ifc.tendon_topic("bow_1", ifc.TENSION): Float64,
             ifc.tendon_topic("bow_1", ifc.UTILISATION): Float64}
+
+    def damaged_reported(which: str):
+        for _, m in probe.msgs[ifc.DIAGNOSTICS][-3:]:
+            by = {s.hardware_id: s for s in m.status}
+            platform, = (s for s in m.status if s.name.endswith(": platform"))
+            values = {kv.key: kv.value for kv in platform.values}
+            if values.get("damaged_statics") == which:
+                return by, values
+        return None
+
     with ros_context() as (ctx, ex):
         with pytest.raises(ParameterError, match="tendon 'bow_9' is not in the layout"):
             make(ctx, failures="bow_9@1")
@@ -235,6 +245,17 @@ def test_a_tendon_fails_on_its_service_and_at_its_start_up_time():
             ex.add_node(n)
         assert spin_until(ex, lambda: node.tendons.time > 1.0, 60)
         assert node.tendons.broken["bow_1"][0] == pytest.approx(0.5)
+        # without bow_1 the stern pair's static tension falls: its extreme since the break is
+        # its least tension (paused while the damaged statics are computed)
+        assert call(ex, probe, SetBool, "pause", SetBool.Request(data=True)).success
+        assert spin_until(ex, lambda: damaged_reported("without bow_1") is not None, 120)
+        by, _ = damaged_reported("without bow_1")
+        stern = {kv.key: kv.value for kv in by["stern_2"].values}
+        one = damaged_condition(node.layout, ("bow_1",), node.tendons.coupled.kinematics)
+        assert one.tensions["stern_2"] < one.intact_tensions["stern_2"]
+        assert float(stern["peak_over_damaged_static"]) == pytest.approx(
+            float(stern["least_tension_since_break_n"]) / one.tensions["stern_2"], rel=1e-3)
+        assert call(ex, probe, SetBool, "pause", SetBool.Request(data=False)).success
         answer = call(ex, probe, Trigger, ifc.tendon_topic("stern_1", ifc.FAIL),
                       Trigger.Request())
         assert answer.success and "stern_1 breaks at the next step" in answer.message
@@ -261,21 +282,13 @@ def test_a_tendon_fails_on_its_service_and_at_its_start_up_time():
         bow_2 = {kv.key: kv.value for kv in by["bow_2"].values}
         assert float(bow_2["peak_over_intact_static"]) > 1.2  # its spoke's twin took the load
 
-        def damaged_reported():
-            for _, m in probe.msgs[ifc.DIAGNOSTICS][-3:]:
-                by = {s.hardware_id: s for s in m.status}
-                platform, = (s for s in m.status if s.name.endswith(": platform"))
-                values = {kv.key: kv.value for kv in platform.values}
-                if values.get("damaged_statics") == "without bow_1, stern_1":
-                    return by, values
-            return None
-
         # the damaged statics follow, computed beside the paced steps: those of the layout
         # without both, computed here on their own (paused meanwhile: the diagnostics go on)
         assert call(ex, probe, SetBool, "pause", SetBool.Request(data=True)).success
-        assert spin_until(ex, lambda: damaged_reported() is not None, 120)
+        assert spin_until(ex, lambda: damaged_reported("without bow_1, stern_1") is not None,
+                          120)
         assert call(ex, probe, SetBool, "pause", SetBool.Request(data=False)).success
-        by, platform = damaged_reported()
+        by, platform = damaged_reported("without bow_1, stern_1")
         expected = damaged_condition(node.layout, ("bow_1", "stern_1"),
                                      node.tendons.coupled.kinematics)
         assert float(platform["damaged_static_offset_surge_m"]) == pytest.approx(

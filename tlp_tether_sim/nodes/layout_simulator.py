@@ -295,8 +295,9 @@ class LayoutSimulator(PacedNode):
             if self._since_break < math.inf:
                 after = rec[:, COLUMN["time"]] > self._since_break
                 if after.any() and name not in broken:
-                    self._peaks[name] = max(self._peaks.get(name, 0.0),
-                                            float(rec[after, COLUMN["tension"]].max()))
+                    tension = rec[after, COLUMN["tension"]]
+                    self._peaks[name] = max(self._peaks.get(name, 0.0), float(tension.max()))
+                    self._lows[name] = min(self._lows.get(name, math.inf), float(tension.min()))
             if name in broken and np.isnan(rec[-1, COLUMN["utilisation"]]):
                 if len(block.stresses[name]):  # its stresses until it broke
                     self._damage[name].counter.feed(block.stresses[name])
@@ -488,6 +489,7 @@ class LayoutSimulator(PacedNode):
                     "tension_command_n": f"{self.commands[t.name]:.6g}"}),
                 **({} if t.name not in self._peaks else {
                     "peak_tension_since_break_n": f"{self._peaks[t.name]:.6g}",
+                    "least_tension_since_break_n": f"{self._lows[t.name]:.6g}",
                     "peak_over_intact_static":
                         f"{self._peaks[t.name] / self._static[t.name]:.4g}"}),
                 **self._damaged_tendon_values(t.name, damaged),
@@ -537,13 +539,15 @@ class LayoutSimulator(PacedNode):
                 **{f"damaged_{d}_period_s": f"{t:.4g}" for d, t in zip(dofs, damaged.periods)}}
 
     def _damaged_tendon_values(self, name: str, damaged: Any) -> dict[str, str]:
-        """A remaining tendon's damaged static tension and its peak since the break over it."""
+        """A remaining tendon's damaged static tension and its extreme tension since the break
+        over it: the largest where the loss raises its static tension, the least where it
+        lowers it (as :func:`~.model.damaged.failure_report`)."""
         if damaged is None or isinstance(damaged, Exception) or name not in damaged.tensions:
             return {}
         static = damaged.tensions[name]
-        peak = ({} if name not in self._peaks else {
-            "peak_over_damaged_static": f"{self._peaks[name] / static:.4g}"})
-        return {"damaged_static_tension_n": f"{static:.6g}", **peak}
+        extreme = (self._peaks if static >= self._static[name] else self._lows).get(name)
+        return {"damaged_static_tension_n": f"{static:.6g}", **({} if extreme is None else {
+            "peak_over_damaged_static": f"{extreme / static:.4g}"})}
 
     # ---- inputs ------------------------------------------------------------------------------
     @locked
@@ -561,6 +565,7 @@ class LayoutSimulator(PacedNode):
         """No tendon broken yet: the intact static tensions, no peaks since a break."""
         self._since_break = math.inf  # the first break's time [s]
         self._peaks: dict[str, float] = {}  # remaining tendon -> its peak tension since [N]
+        self._lows: dict[str, float] = {}   # remaining tendon -> its least tension since [N]
         self._static = {n: s.tension for n, s in zip(self.layout.names, self.tendons.steppers)}
 
     @locked
