@@ -766,10 +766,10 @@ def _assess_layout_storm(args: argparse.Namespace) -> int:
     if args.config is not None:
         raise ParameterError(f"--config {args.config} and --layout {args.layout}: give one (the "
                              "layout names its tendons' parameters)")
-    without = tuple(args.without or ())
-    layout = storm_layout(args.layout, _model_changes(args), without)[1]  # refusals first
+    without, changes = tuple(args.without or ()), _model_changes(args)
+    layout = storm_layout(args.layout, changes, without)[1]  # refusals first
     folder = _assess_out(args, "storm")
-    res = layout_storm(args.layout, changes=_model_changes(args), without=without,
+    res = layout_storm(args.layout, changes=changes, without=without,
                        duration=args.duration, seeds=args.seeds, percentile=args.percentile,
                        workers=args.workers, dask_address=args.dask,
                        progress=sys.stderr.isatty())

@@ -600,7 +600,6 @@ class LayoutSimulator(PacedNode):
         self._level = DiagnosticStatus.OK  # a new run: its first ERROR goes out at once
         return f"reset to t = 0 ({len(self.outputs)} tendons)"
 
-
     def destroy_node(self) -> None:
         """Stop the pacing thread and the damaged statics' worker, then destroy the node."""
         if self._damaged is not None:
